@@ -1,0 +1,46 @@
+# One CMakeLists for pip (scikit-build-core) and for developers (plain CMake + CTest).
+cmake_minimum_required(VERSION 3.18)
+project(squirmers VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+if(SKBUILD)
+  set(_squirmers_python_default ON)
+else()
+  set(_squirmers_python_default OFF)
+endif()
+option(SQUIRMERS_PYTHON "Build the pybind11 module squirmers._core" ${_squirmers_python_default})
+option(SQUIRMERS_TESTS "Build the C++ tests (GoogleTest) and register them with CTest" OFF)
+
+list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/extern)
+include(FindDependencies)
+
+# The core library: every area under cpp/squirmers/<area>/ (namespace squirmers::<area>).
+file(GLOB_RECURSE SQUIRMERS_CORE_SOURCES CONFIGURE_DEPENDS
+     ${CMAKE_CURRENT_SOURCE_DIR}/cpp/squirmers/*.cpp)
+add_library(squirmers_core STATIC ${SQUIRMERS_CORE_SOURCES})
+target_include_directories(squirmers_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/cpp)
+target_link_libraries(squirmers_core PUBLIC Eigen3::Eigen)
+target_compile_options(squirmers_core PRIVATE -Wall -Wextra)
+find_package(Threads REQUIRED)
+target_link_libraries(squirmers_core PUBLIC Threads::Threads)
+
+if(SQUIRMERS_PYTHON)
+  find_package(Python 3.9 REQUIRED COMPONENTS Interpreter Development.Module)
+  find_package(pybind11 CONFIG REQUIRED)
+  file(GLOB SQUIRMERS_BINDING_SOURCES CONFIGURE_DEPENDS
+       ${CMAKE_CURRENT_SOURCE_DIR}/cpp/bindings/*.cpp)
+  pybind11_add_module(_core ${SQUIRMERS_BINDING_SOURCES})
+  target_link_libraries(_core PRIVATE squirmers_core)
+  install(TARGETS _core LIBRARY DESTINATION squirmers)
+endif()
+
+if(SQUIRMERS_TESTS)
+  enable_testing()
+  add_subdirectory(cpp/tests)
+endif()

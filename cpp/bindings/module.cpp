@@ -1,0 +1,14 @@
+// The compiled module squirmers._core: one submodule per area, each registered by its
+// bind_<area>.cpp. Errors: std::invalid_argument -> ValueError (pybind11 default),
+// squirmers::core::SimulationError -> RuntimeError.
+#include <pybind11/pybind11.h>
+
+#include "squirmers/core/errors.hpp"
+
+namespace py = pybind11;
+
+PYBIND11_MODULE(_core, m) {
+  m.doc() = "squirmers C++ core (see ARCHITECTURE.md)";
+  py::register_exception<squirmers::core::SimulationError>(m, "SimulationError",
+                                                           PyExc_RuntimeError);
+}

@@ -1,0 +1,10 @@
+# C++ tests, one executable per area, registered with CTest (GoogleTest from Debian).
+find_package(GTest REQUIRED)
+include(GoogleTest)
+file(GLOB SQUIRMERS_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
+foreach(src ${SQUIRMERS_TEST_SOURCES})
+  get_filename_component(name ${src} NAME_WE)
+  add_executable(${name} ${src})
+  target_link_libraries(${name} PRIVATE squirmers_core GTest::gtest_main)
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+endforeach()

@@ -1,0 +1,12 @@
+"""squirmers: Stokesian dynamics and rheology of squirmer suspensions in shear.
+
+Reproduces and extends Ishikawa & Pedley (2007), J. Fluid Mech. 588, 437-462.
+Internal units: sphere radius a = 1, viscosity mu = 1, time 1/shear rate.
+"""
+
+from . import _core
+
+__version__ = "0.1.0"
+SimulationError = _core.SimulationError
+
+__all__ = ["SimulationError", "__version__"]
