@@ -1,0 +1,33 @@
+// Pair search for the pairwise-additive sums of model.md §3–§6. Each unordered pair of
+// particles appears once, through its minimum image (Domain::separation). With an infinite
+// cutoff every pair is listed (the paper's default); with a finite one a cell list finds the
+// pairs closer than the cutoff in O(N).
+#pragma once
+
+#include <limits>
+#include <vector>
+
+#include "squirmers/box/domain.hpp"
+
+namespace squirmers::box {
+
+// One pair i < j: rij = minimum image of x_j − x_i (length a), r = |rij|.
+struct Pair {
+  int i;
+  int j;
+  Vec3 rij;
+  double r;
+};
+using PairList = std::vector<Pair>;
+
+inline constexpr double kNoCutoff = std::numeric_limits<double>::infinity();
+
+// Every pair with r < cutoff, sorted by (i, j) so that sums over the list are reproducible
+// whichever search found it. x: (N, 3) positions (unwrapped allowed), delta: the domain's
+// image offset at this time. A periodic domain requires cutoff ≤ L/2 or cutoff = ∞.
+PairList find_pairs(const Domain& domain, ConstRefX3 x, double delta, double cutoff);
+
+// The reference path: all N(N−1)/2 pairs tested directly. Same contract as find_pairs.
+PairList find_pairs_brute(const Domain& domain, ConstRefX3 x, double delta, double cutoff);
+
+}  // namespace squirmers::box
