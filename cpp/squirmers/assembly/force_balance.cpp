@@ -1,0 +1,134 @@
+#include "squirmers/assembly/force_balance.hpp"
+
+#include <chrono>
+#include <limits>
+#include <cmath>
+#include <utility>
+
+#include "squirmers/assembly/gravity.hpp"
+#include "squirmers/assembly/repulsion.hpp"
+#include "squirmers/assembly/resistance_assembly.hpp"
+
+namespace squirmers::assembly {
+
+namespace {
+double seconds_since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+}  // namespace
+
+void Terms::validate() const {
+  core::require_finite("shear_rate", shear_rate);
+  core::require_finite("B1", B1);
+  core::require_finite("B2", B2);
+  core::require_finite("torque", torque);
+  if (!g_hat.allFinite() || std::abs(g_hat.norm() - 1.0) > 1e-12)
+    throw std::invalid_argument(core::concat("g_hat must be a unit vector, got |g_hat| = ",
+                                             g_hat.norm()));
+  core::require_in("alpha1", alpha1, 0.0, 1e300);
+  core::require_greater("alpha2", alpha2, 0.0);
+  if (!(std::isinf(cutoff) && cutoff > 0)) core::require_greater("cutoff", cutoff, 2.0);
+}
+
+ForceBalance::ForceBalance(box::Domain domain, Terms terms, ResistanceFunctions resistance,
+                           std::shared_ptr<const SquirmingModel> squirming)
+    : domain_(std::move(domain)),
+      terms_(terms),
+      resistance_(std::move(resistance)),
+      squirming_(std::move(squirming)) {
+  terms_.validate();
+  if (!squirming_) throw std::invalid_argument("squirming model must not be null");
+}
+
+Vec5 ForceBalance::e_inf() const {
+  core::Mat3 e = core::Mat3::Zero();
+  e(0, 1) = e(1, 0) = 0.5 * terms_.shear_rate;
+  return to_vec5(e);
+}
+
+void ForceBalance::solve(box::ConstRefX3 x, box::ConstRefX3 e, double delta, core::RowMatX3& U,
+                         core::RowMatX3& W) {
+  const int n = static_cast<int>(x.rows());
+  ++timings_.calls;
+  auto t0 = std::chrono::steady_clock::now();
+  pairs_ = box::find_pairs(domain_, x, delta, terms_.cutoff);
+  min_gap_ = std::numeric_limits<double>::infinity();
+  for (const auto& p : pairs_) {
+    if (!(p.r > 2.0)) throw OverlapError(p.i, p.j, p.r - 2.0);
+    min_gap_ = std::min(min_gap_, p.r - 2.0);
+  }
+  // Repulsion reaches r = 2 + 745/α2; use a separate shorter list if the cutoff is shorter.
+  box::PairList near;
+  const bool repel = terms_.alpha1 > 0.0;
+  const double range = repulsion_range(terms_.alpha2);
+  if (repel && terms_.cutoff < range)
+    near = box::find_pairs(domain_, x, delta,
+                           domain_.periodic() ? std::min(range, 0.5 * domain_.side()) : range);
+  timings_.pairs += seconds_since(t0);
+
+  t0 = std::chrono::steady_clock::now();
+  rhs_.setZero(6 * n);
+  const bool squirm = terms_.B1 != 0.0 || terms_.B2 != 0.0;
+  if (squirm) squirming_->add(e, pairs_, terms_.B1, terms_.B2, rhs_, nullptr);
+  if (terms_.torque != 0.0) add_gravity_torque(terms_.torque, terms_.g_hat, e, rhs_);
+  if (repel) add_repulsion(terms_.cutoff < range ? near : pairs_, terms_.alpha1, terms_.alpha2,
+                           rhs_);
+  const bool flow = terms_.shear_rate != 0.0;
+  if (!flow && rhs_.isZero(0.0)) {
+    // Nothing drives the particles: U* = 0 exactly, no assembly or solve.
+    U.setZero(n, 3);
+    W.setZero(n, 3);
+    timings_.assembly += seconds_since(t0);
+    return;
+  }
+  const std::vector<ResistanceScalars> f = evaluate_scalars(pairs_, resistance_);
+  if (flow) rhs_ += assemble_phi_E(n, pairs_, f, e_inf());
+  if (!rhs_.allFinite())
+    throw core::SimulationError("non-finite force or torque in the right-hand side");
+
+  if (terms_.solver == SolverKind::Dense) {
+    solve_dense(n, f);
+  } else {
+    solve_sparse(n, f);
+  }
+  if (!sol_.allFinite()) throw core::SimulationError("non-finite velocity from the solve");
+  U.resize(n, 3);
+  W.resize(n, 3);
+  for (int k = 0; k < n; ++k) {
+    U.row(k) = sol_.segment<3>(6 * k).transpose();
+    W.row(k) = sol_.segment<3>(6 * k + 3).transpose();
+  }
+}
+
+void ForceBalance::solve_dense(int n, const std::vector<ResistanceScalars>& f) {
+  auto t0 = std::chrono::steady_clock::now();
+  assemble_R_dense(n, pairs_, f, dense_);
+  timings_.assembly += seconds_since(t0);
+  t0 = std::chrono::steady_clock::now();
+  Eigen::LLT<Eigen::Ref<Eigen::MatrixXd>> llt(dense_);  // factorises in place
+  if (llt.info() != Eigen::Success)
+    throw core::SimulationError("resistance matrix R is not positive definite (dense Cholesky)");
+  sol_ = llt.solve(rhs_);
+  timings_.solve += seconds_since(t0);
+}
+
+void ForceBalance::solve_sparse(int n, const std::vector<ResistanceScalars>& f) {
+  auto t0 = std::chrono::steady_clock::now();
+  const Eigen::SparseMatrix<double> r = assemble_R_sparse(n, pairs_, f);
+  std::vector<std::pair<int, int>> pattern;
+  pattern.reserve(pairs_.size());
+  for (const auto& p : pairs_) pattern.emplace_back(p.i, p.j);
+  timings_.assembly += seconds_since(t0);
+  t0 = std::chrono::steady_clock::now();
+  if (pattern != pattern_ || sparse_.rows() != r.rows()) {
+    sparse_.analyzePattern(r);
+    pattern_ = std::move(pattern);
+  }
+  sparse_.factorize(r);
+  if (sparse_.info() != Eigen::Success)
+    throw core::SimulationError("resistance matrix R is not positive definite (sparse Cholesky)");
+  sol_ = sparse_.solve(rhs_);
+  timings_.solve += seconds_since(t0);
+}
+
+}  // namespace squirmers::assembly

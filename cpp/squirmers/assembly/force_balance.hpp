@@ -1,0 +1,94 @@
+// The equation of motion of model.md §3, solved for the velocities relative to the
+// background flow:
+//     R·U* = Φ:E∞ + F_sq + F_tor + F_rep,     U* = (U_i − u∞(x_i), Ω_i − Ω∞)
+// with R and Φ the pairwise-additive assemblies (resistance_assembly.hpp), F_sq from a
+// SquirmingModel, F_tor the gravity torque (gravity.hpp) and F_rep the repulsion
+// (repulsion.hpp). Background: simple shear u∞ = (γ̇y, 0, 0), E∞ = (γ̇/2)(x̂ŷ + ŷx̂),
+// Ω∞ = −(γ̇/2)ẑ (paper 2.2–2.3), or still fluid (γ̇ = 0).
+//
+// A term the scene does not need costs nothing: no squirming work when B1 = B2 = 0, no
+// torque when T0 = 0, no Φ:E∞ when γ̇ = 0, no repulsion when α1 = 0, and no assembly or
+// solve at all when the right-hand side vanishes (then U* = 0 exactly).
+//
+// Solvers: dense Cholesky (Eigen LLT) of the full R, or sparse Cholesky (Eigen
+// SimplicialLLT, AMD ordering; the symbolic analysis is reused while the pair pattern is
+// unchanged) when a cutoff makes R sparse. Units a = μ = 1.
+#pragma once
+
+#include <Eigen/SparseCholesky>
+#include <limits>
+#include <memory>
+#include <vector>
+
+#include "squirmers/assembly/pair_blocks.hpp"
+#include "squirmers/assembly/squirming.hpp"
+#include "squirmers/box/neighbours.hpp"
+
+namespace squirmers::assembly {
+
+enum class SolverKind { Dense, Sparse };
+
+struct Terms {
+  double shear_rate = 0.0;           // γ̇: 1 in shear units, 0 in still fluid
+  double B1 = 0.0, B2 = 0.0;         // squirming modes (velocity units)
+  double torque = 0.0;               // T0 of T = T0 ĝ × e
+  core::Vec3 g_hat{0.0, 0.0, -1.0};  // direction of gravity (unit)
+  double alpha1 = 0.0, alpha2 = 1000.0;  // repulsion strength and range
+  double cutoff = box::kNoCutoff;    // hydrodynamic interaction cutoff, centre distance (> 2)
+  SolverKind solver = SolverKind::Dense;
+  void validate() const;  // std::invalid_argument naming the field and its range
+};
+
+// Seconds spent, accumulated over calls.
+struct Timings {
+  double pairs = 0.0;     // neighbour search
+  double assembly = 0.0;  // resistance scalars, R, right-hand side
+  double solve = 0.0;     // Cholesky factorisation and substitution
+  long calls = 0;
+};
+
+class ForceBalance {
+ public:
+  ForceBalance(box::Domain domain, Terms terms, ResistanceFunctions resistance,
+               std::shared_ptr<const SquirmingModel> squirming);
+
+  // U* (N × 3) and Ω* (N × 3) for positions x and unit orientations e (N × 3) at image
+  // offset delta. Throws OverlapError if two spheres touch or overlap and
+  // core::SimulationError if R is not positive definite.
+  void solve(box::ConstRefX3 x, box::ConstRefX3 e, double delta, core::RowMatX3& U,
+             core::RowMatX3& W);
+
+  // The right-hand side Φ:E∞ + F_sq + F_tor + F_rep (6N) of the last solve.
+  const Eigen::VectorXd& rhs() const { return rhs_; }
+  // The pairs of the last solve (hydrodynamic list) and its smallest surface gap (∞ if none).
+  const box::PairList& pairs() const { return pairs_; }
+  double min_gap() const { return min_gap_; }
+  const Timings& timings() const { return timings_; }
+  void reset_timings() { timings_ = Timings{}; }
+
+  const box::Domain& domain() const { return domain_; }
+  const Terms& terms() const { return terms_; }
+
+  // Background flow at x and its strain and rotation (model.md §3).
+  core::Vec3 u_inf(const core::Vec3& x) const { return {terms_.shear_rate * x.y(), 0.0, 0.0}; }
+  core::Vec3 omega_inf() const { return {0.0, 0.0, -0.5 * terms_.shear_rate}; }
+  Vec5 e_inf() const;
+
+ private:
+  void solve_dense(int n, const std::vector<ResistanceScalars>& f);
+  void solve_sparse(int n, const std::vector<ResistanceScalars>& f);
+
+  box::Domain domain_;
+  Terms terms_;
+  ResistanceFunctions resistance_;
+  std::shared_ptr<const SquirmingModel> squirming_;
+  box::PairList pairs_;
+  double min_gap_ = std::numeric_limits<double>::infinity();
+  Eigen::VectorXd rhs_, sol_;
+  Eigen::MatrixXd dense_;
+  Eigen::SimplicialLLT<Eigen::SparseMatrix<double>, Eigen::Lower> sparse_;
+  std::vector<std::pair<int, int>> pattern_;  // pair pattern of the sparse analysis
+  Timings timings_;
+};
+
+}  // namespace squirmers::assembly

@@ -1,0 +1,61 @@
+// The blocks one pair contributes to the pairwise-additive R, Φ, R_SU and R_SE of
+// resistance.md §4, from the 22 scalar functions of resistance.md §1 (Jeffrey & Onishi
+// normalisation, a = μ = 1).
+//
+// For a pair (i, j) with d = d_ij = (x_j − x_i)/r, every block seen from sphere α uses the
+// 11/12 formulas of resistance.md §1 with d_α pointing from α to its partner (d_i = d,
+// d_j = −d): that is the relabelling rule "sphere 2's blocks are sphere 1's with d → −d", so
+// the pair's contribution does not depend on which particle is called 1.
+//
+// Ordering: the 6-vector of a particle is (F; L) from (U*; Ω*) with U* = U − u∞(x),
+// Ω* = Ω − Ω∞; stresslets and strains are 5-vectors (traceless.hpp). Signs: the
+// hydrodynamic force is −R·U* + Φ:E∞ and the stresslet −R_SU·U* + R_SE:E∞.
+#pragma once
+
+#include <array>
+#include <functional>
+
+#include "squirmers/assembly/traceless.hpp"
+
+namespace squirmers::assembly {
+
+using Mat6 = Eigen::Matrix<double, 6, 6>;
+using Mat56 = Eigen::Matrix<double, 5, 6>;
+
+// The 22 scalars at s = r/a in the order of resistance::Scalar
+// (cpp/squirmers/resistance/scalars.hpp).
+inline constexpr int kNumResistanceScalars = 22;
+using ResistanceScalars = std::array<double, kNumResistanceScalars>;
+using ResistanceFunctions = std::function<ResistanceScalars(double s)>;
+namespace rs {
+enum : int { XA11, XA12, YA11, YA12, YB11, YB12, XC11, XC12, YC11, YC12, XG11, XG12,
+             YG11, YG12, YH11, YH12, XM11, XM12, YM11, YM12, ZM11, ZM12 };
+}
+
+// R blocks of the pair: R(ii) += self_i, R(jj) += self_j, R(ij) = cross, R(ji) = crossᵀ.
+// The isolated-sphere parts (6πI, 8πI) are not in self_i/self_j: they are counted once per
+// particle by the assembly.
+struct PairR {
+  Mat6 self_i;
+  Mat6 self_j;
+  Mat6 cross;
+};
+PairR pair_R(const ResistanceScalars& f, const core::Vec3& d);
+
+// Φ:E∞ of the pair (6-vectors (F; L) on i and on j) for a strain with 5-vector e.
+struct PairPhiE {
+  Eigen::Matrix<double, 6, 1> on_i;
+  Eigen::Matrix<double, 6, 1> on_j;
+};
+PairPhiE pair_phi_E(const ResistanceScalars& f, const core::Vec3& d, const Vec5& e);
+
+// Stresslet couplings: R_SU(αβ) (5 × 6: S of α from (U*; Ω*) of β) and R_SE(αβ) (5 × 5);
+// R_SE self blocks without the isolated (20/3)π I, R_SE(ji) = R_SE(ij).
+struct PairStresslet {
+  Mat56 su_ii, su_ij, su_ji, su_jj;
+  Mat5 se_self;  // added to R_SE(ii) and R_SE(jj)
+  Mat5 se_cross;
+};
+PairStresslet pair_stresslet(const ResistanceScalars& f, const core::Vec3& d);
+
+}  // namespace squirmers::assembly

@@ -1,0 +1,160 @@
+#include "squirmers/dynamics/integrators.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <utility>
+
+#include "squirmers/core/errors.hpp"
+
+namespace squirmers::dynamics {
+
+using Eigen::VectorXd;
+
+Integrator::Integrator(RhsFunction rhs, ProjectFunction project)
+    : rhs_(std::move(rhs)), project_(std::move(project)) {}
+
+void Integrator::eval(const VectorXd& y, double t, VectorXd& f) {
+  if (!y.allFinite())
+    throw core::SimulationError(core::concat("non-finite position or orientation at t = ", t));
+  ++evaluations_;
+  rhs_(y, t, f);
+  if (!f.allFinite())
+    throw core::SimulationError(core::concat("non-finite velocity at t = ", t));
+}
+
+// ---------------------------------------------------------------- Adams–Bashforth 4
+
+AdamsBashforth4::AdamsBashforth4(RhsFunction rhs, ProjectFunction project, double dt)
+    : Integrator(std::move(rhs), std::move(project)), dt_(dt) {
+  core::require_greater("dt", dt, 0.0);
+}
+
+void AdamsBashforth4::reset() {
+  history_.clear();
+  n_ = 0;
+}
+
+bool AdamsBashforth4::step(VectorXd& y, double& t, double t_end) {
+  // Whole steps only; the 1e-6·dt slack absorbs round-off in t_end − t.
+  if (t + dt_ > t_end + 1e-6 * dt_) return false;
+  if (history_.empty()) {
+    t0_ = t;
+    n_ = 0;
+    VectorXd f;
+    eval(y, t, f);
+    history_.push_front(std::move(f));
+  }
+  const double h = dt_;
+  const double t_new = t0_ + static_cast<double>(n_ + 1) * h;
+  VectorXd y_new;
+  VectorXd f_new;
+  try {
+    if (n_ < 3) {
+      // Starter: classical RK4 (order 4, so the start does not limit the global order).
+      const VectorXd& k1 = history_.front();
+      VectorXd k2, k3, k4;
+      eval(y + 0.5 * h * k1, t + 0.5 * h, k2);
+      eval(y + 0.5 * h * k2, t + 0.5 * h, k3);
+      eval(y + h * k3, t_new, k4);
+      y_new = y + (h / 6.0) * (k1 + 2.0 * k2 + 2.0 * k3 + k4);
+    } else {
+      // y_{n+1} = y_n + h/24 (55 f_n − 59 f_{n−1} + 37 f_{n−2} − 9 f_{n−3}).
+      y_new = y + (h / 24.0) * (55.0 * history_[0] - 59.0 * history_[1] + 37.0 * history_[2] -
+                                9.0 * history_[3]);
+    }
+    project_(y_new);
+    eval(y_new, t_new, f_new);  // also the overlap and finiteness check of the new state
+  } catch (const core::SimulationError& e) {
+    throw core::SimulationError(core::concat("fixed-step AB4 stopped: step from t = ", t,
+                                             " to t = ", t_new, " (dt = ", h,
+                                             ") not taken: ", e.what()));
+  }
+  y = std::move(y_new);
+  t = t_new;
+  ++n_;
+  history_.push_front(std::move(f_new));
+  if (history_.size() > 4) history_.pop_back();
+  return true;
+}
+
+// ---------------------------------------------------------------- Dormand–Prince 5(4)
+
+namespace {
+// Butcher tableau (Dormand & Prince 1980); row 7 is the 5th-order solution (FSAL).
+constexpr double c2 = 1.0 / 5, c3 = 3.0 / 10, c4 = 4.0 / 5, c5 = 8.0 / 9;
+constexpr double a21 = 1.0 / 5;
+constexpr double a31 = 3.0 / 40, a32 = 9.0 / 40;
+constexpr double a41 = 44.0 / 45, a42 = -56.0 / 15, a43 = 32.0 / 9;
+constexpr double a51 = 19372.0 / 6561, a52 = -25360.0 / 2187, a53 = 64448.0 / 6561,
+                 a54 = -212.0 / 729;
+constexpr double a61 = 9017.0 / 3168, a62 = -355.0 / 33, a63 = 46732.0 / 5247, a64 = 49.0 / 176,
+                 a65 = -5103.0 / 18656;
+constexpr double b1 = 35.0 / 384, b3 = 500.0 / 1113, b4 = 125.0 / 192, b5 = -2187.0 / 6784,
+                 b6 = 11.0 / 84;
+// b − b̂ (5th minus embedded 4th order weights).
+constexpr double e1 = 71.0 / 57600, e3 = -71.0 / 16695, e4 = 71.0 / 1920,
+                 e5 = -17253.0 / 339200, e6 = 22.0 / 525, e7 = -1.0 / 40;
+}  // namespace
+
+DormandPrince54::DormandPrince54(RhsFunction rhs, ProjectFunction project, double first_step,
+                                 double tol)
+    : Integrator(std::move(rhs), std::move(project)), h_(first_step), tol_(tol) {
+  core::require_greater("dt", first_step, 0.0);
+  core::require_greater("tol", tol, 0.0);
+}
+
+void DormandPrince54::reset() { have_k1_ = false; }
+
+bool DormandPrince54::step(VectorXd& y, double& t, double t_end) {
+  const double left = t_end - t;
+  if (!(left > 1e-12 * std::max(1.0, std::abs(t)))) return false;
+  if (!have_k1_) {
+    eval(y, t, k1_);
+    have_k1_ = true;
+  }
+  const double h_min = 1e-12 * std::max(1.0, std::abs(t));
+  for (;;) {
+    const bool clamped = h_ >= left;
+    const double h = clamped ? left : h_;
+    VectorXd k2, k3, k4, k5, k6, k7, y5;
+    double err = 0.0;
+    bool failed = false;
+    std::string failure;
+    try {
+      eval(y + h * (a21 * k1_), t + c2 * h, k2);
+      eval(y + h * (a31 * k1_ + a32 * k2), t + c3 * h, k3);
+      eval(y + h * (a41 * k1_ + a42 * k2 + a43 * k3), t + c4 * h, k4);
+      eval(y + h * (a51 * k1_ + a52 * k2 + a53 * k3 + a54 * k4), t + c5 * h, k5);
+      eval(y + h * (a61 * k1_ + a62 * k2 + a63 * k3 + a64 * k4 + a65 * k5), t + h, k6);
+      y5 = y + h * (b1 * k1_ + b3 * k3 + b4 * k4 + b5 * k5 + b6 * k6);
+      // Renormalising before the last stage changes y5 by O(tol); its effect on the error
+      // estimate is O(h·tol), negligible against tol.
+      project_(y5);
+      eval(y5, t + h, k7);
+      err = (h * (e1 * k1_ + e3 * k3 + e4 * k4 + e5 * k5 + e6 * k6 + e7 * k7)).lpNorm<Eigen::Infinity>() /
+            tol_;
+    } catch (const core::SimulationError& e) {
+      failed = true;
+      failure = e.what();
+    }
+    if (!failed && err <= 1.0) {
+      // Accept; grow by at most 5 (0.9 safety factor, exponent 1/5 of the 4th-order error).
+      const double grow = err > 0.0 ? std::min(5.0, 0.9 * std::pow(err, -0.2)) : 5.0;
+      const double h_next = h * grow;
+      h_ = clamped ? std::max(h_, h_next) : h_next;
+      y = std::move(y5);
+      t = clamped ? t_end : t + h;
+      k1_ = std::move(k7);
+      return true;
+    }
+    ++rejected_;
+    h_ = failed ? 0.25 * h : h * std::max(0.2, 0.9 * std::pow(err, -0.2));
+    if (h_ < h_min)
+      throw core::SimulationError(core::concat(
+          "adaptive Dormand-Prince step underflow at t = ", t, " (step ", h_, "): ",
+          failed ? failure : core::concat("error ", err * tol_, " above tol ", tol_)));
+  }
+}
+
+}  // namespace squirmers::dynamics

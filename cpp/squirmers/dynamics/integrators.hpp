@@ -1,0 +1,71 @@
+// Time integration of model.md §9 for a flat state y (positions then orientations, 6N):
+//   AdamsBashforth4 — the paper's fixed-step fourth-order Adams–Bashforth, started by three
+//     classical RK4 steps; one right-hand-side evaluation per step after the start.
+//   DormandPrince54 — adaptive Dormand–Prince 5(4) (FSAL, local extrapolation) with a
+//     max-norm absolute error tolerance per step.
+// After every step the projection (renormalising orientations) is applied. A step that
+// would overlap two spheres or produce a non-finite number is never taken: the fixed-step
+// scheme throws core::SimulationError naming the pair, the gap and the time; the adaptive
+// scheme retries with a quarter of the step (and throws only if the step underflows).
+#pragma once
+
+#include <deque>
+#include <functional>
+
+#include <Eigen/Core>
+
+namespace squirmers::dynamics {
+
+// f = dy/dt at (y, t). Throws core::SimulationError (assembly::OverlapError for overlaps).
+using RhsFunction = std::function<void(const Eigen::VectorXd& y, double t, Eigen::VectorXd& f)>;
+// Maps y onto the constraint (unit orientations) in place.
+using ProjectFunction = std::function<void(Eigen::VectorXd& y)>;
+
+class Integrator {
+ public:
+  Integrator(RhsFunction rhs, ProjectFunction project);
+  virtual ~Integrator() = default;
+  // Forget history (after the state was set from outside).
+  virtual void reset() = 0;
+  // Advance (y, t) by one step ending at or before t_end. Returns false, changing nothing,
+  // when no step fits (fixed step: less than one step left; adaptive: t ≥ t_end).
+  virtual bool step(Eigen::VectorXd& y, double& t, double t_end) = 0;
+  long evaluations() const { return evaluations_; }
+  long rejected() const { return rejected_; }
+
+ protected:
+  void eval(const Eigen::VectorXd& y, double t, Eigen::VectorXd& f);
+  RhsFunction rhs_;
+  ProjectFunction project_;
+  long evaluations_ = 0;
+  long rejected_ = 0;
+};
+
+class AdamsBashforth4 final : public Integrator {
+ public:
+  AdamsBashforth4(RhsFunction rhs, ProjectFunction project, double dt);
+  void reset() override;
+  bool step(Eigen::VectorXd& y, double& t, double t_end) override;
+
+ private:
+  double dt_;
+  double t0_ = 0.0;   // time of the last reset: t_n = t0 + n·dt exactly
+  long n_ = 0;        // steps since reset
+  std::deque<Eigen::VectorXd> history_;  // f_n, f_{n−1}, … (front = newest), at most 4
+};
+
+class DormandPrince54 final : public Integrator {
+ public:
+  DormandPrince54(RhsFunction rhs, ProjectFunction project, double first_step, double tol);
+  void reset() override;
+  bool step(Eigen::VectorXd& y, double& t, double t_end) override;
+  double next_step() const { return h_; }
+
+ private:
+  double h_;
+  double tol_;
+  bool have_k1_ = false;
+  Eigen::VectorXd k1_;  // f at the current state (first same as last)
+};
+
+}  // namespace squirmers::dynamics

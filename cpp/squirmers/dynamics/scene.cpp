@@ -1,0 +1,122 @@
+#include "squirmers/dynamics/scene.hpp"
+
+#include <cmath>
+
+#include "squirmers/core/errors.hpp"
+
+namespace squirmers::dynamics {
+
+using core::concat;
+using core::require_greater;
+using core::require_in;
+
+namespace {
+void require_nonneg(const char* name, double v) { require_in(name, v, 0.0, 1e300); }
+
+int cube_root(int n) {
+  int m = static_cast<int>(std::lround(std::cbrt(static_cast<double>(n))));
+  return m * m * m == n ? m : -1;
+}
+}  // namespace
+
+void Scene::validate() const {
+  if (n < 1 || n > 10'000'000) throw std::invalid_argument(concat("n must lie in [1, 10000000], got ", n));
+  require_in("c", c, 1e-12, 0.6);
+  if (!(Sq >= 0.0)) throw std::invalid_argument(concat("Sq must be >= 0 (or inf for still fluid), got ", Sq));
+  core::require_finite("beta", beta);
+  if (G_bh && G_bh_shear)
+    throw std::invalid_argument("G_bh and G_bh_shear: give at most one");
+  if (G_bh) {
+    require_nonneg("G_bh", *G_bh);
+    if (!(Sq > 0.0)) throw std::invalid_argument("G_bh needs Sq > 0 (for inert spheres give G_bh_shear)");
+  }
+  if (G_bh_shear) {
+    require_nonneg("G_bh_shear", *G_bh_shear);
+    if (!sheared()) throw std::invalid_argument("G_bh_shear needs a finite Sq (shear units)");
+  }
+  if (!gravity.allFinite() || !(gravity.norm() > 0.0))
+    throw std::invalid_argument("gravity must be a finite non-zero vector");
+  if (J_sh && J_sq) throw std::invalid_argument("J_sh and J_sq: give at most one");
+  if (J_sh) {
+    require_nonneg("J_sh", *J_sh);
+    if (!sheared()) throw std::invalid_argument("J_sh needs a finite Sq (shear units); use J_sq");
+  }
+  if (J_sq) {
+    require_nonneg("J_sq", *J_sq);
+    if (!(Sq > 0.0)) throw std::invalid_argument("J_sq needs Sq > 0; for inert spheres use J_sh");
+  }
+  require_greater("alpha2", alpha2, 0.0);
+  require_nonneg("initial_min_gap", initial_min_gap);
+  if (initial == InitialType::Lattice && cube_root(n) < 0)
+    throw std::invalid_argument(concat("n must be a perfect cube for a lattice start, got ", n));
+  if (initial == InitialType::Explicit) {
+    if (positions.rows() != n)
+      throw std::invalid_argument(concat("positions must have shape (n, 3) = (", n, ", 3), got (",
+                                         positions.rows(), ", 3)"));
+    if (orientations.rows() != n)
+      throw std::invalid_argument(concat("orientations must have shape (n, 3) = (", n,
+                                         ", 3), got (", orientations.rows(), ", 3)"));
+    if (!positions.allFinite()) throw std::invalid_argument("positions must be finite");
+    for (int i = 0; i < n; ++i)
+      if (!orientations.row(i).allFinite() || !(orientations.row(i).norm() > 0.0))
+        throw std::invalid_argument(concat("orientations[", i, "] must be finite and non-zero"));
+  }
+  require_greater("dt", dt, 0.0);
+  require_greater("tol", tol, 0.0);
+  if (!(std::isinf(cutoff) && cutoff > 0)) {
+    require_greater("cutoff", cutoff, 2.0);
+    if (domain == DomainType::Periodic && cutoff > 0.5 * side())
+      throw std::invalid_argument(concat("cutoff must lie in (2, L/2 = ", 0.5 * side(),
+                                         "] or be inf, got ", cutoff));
+  }
+  if (solver == SolverChoice::Sparse && std::isinf(cutoff))
+    throw std::invalid_argument("solver 'sparse' needs a finite cutoff");
+}
+
+bool Scene::sheared() const { return std::isfinite(Sq); }
+double Scene::side() const { return std::cbrt(4.0 * M_PI * n / (3.0 * c)); }
+double Scene::B1() const { return sheared() ? 1.5 * Sq : 1.0; }
+double Scene::B2() const { return beta * B1(); }
+double Scene::torque() const {
+  if (G_bh_shear) return *G_bh_shear;
+  if (G_bh) return 2.0 / 3.0 * B1() * *G_bh;
+  return 0.0;
+}
+double Scene::alpha1() const {
+  if (J_sh) return *J_sh;
+  if (J_sq) return 2.0 / 3.0 * B1() * *J_sq;
+  return 0.0;
+}
+
+box::Domain Scene::make_domain() const {
+  return domain == DomainType::Periodic
+             ? box::Domain::lees_edwards(side(), sheared() ? 1.0 : 0.0)
+             : box::Domain::unbounded();
+}
+
+assembly::Terms Scene::terms() const {
+  assembly::Terms t;
+  t.shear_rate = sheared() ? 1.0 : 0.0;
+  t.B1 = Sq > 0.0 ? B1() : 0.0;
+  t.B2 = Sq > 0.0 ? B2() : 0.0;
+  t.torque = torque();
+  t.g_hat = gravity.normalized();
+  t.alpha1 = alpha1();
+  t.alpha2 = alpha2;
+  t.cutoff = cutoff;
+  const bool sparse = solver == SolverChoice::Sparse ||
+                      (solver == SolverChoice::Auto && std::isfinite(cutoff));
+  t.solver = sparse ? assembly::SolverKind::Sparse : assembly::SolverKind::Dense;
+  return t;
+}
+
+const char* to_string(DomainType d) { return d == DomainType::Periodic ? "periodic" : "unbounded"; }
+const char* to_string(InitialType i) {
+  return i == InitialType::Random ? "random" : (i == InitialType::Lattice ? "lattice" : "explicit");
+}
+const char* to_string(IntegratorType i) { return i == IntegratorType::AB4 ? "ab4" : "dopri5"; }
+const char* to_string(SolverChoice s) {
+  return s == SolverChoice::Auto ? "auto" : (s == SolverChoice::Dense ? "dense" : "sparse");
+}
+
+}  // namespace squirmers::dynamics

@@ -1,0 +1,80 @@
+// The scene: one validated description of what is simulated (model.md §1), in the paper's
+// dimensionless groups. Python mirrors it (python/squirmers/scene.py) and the TOML scene
+// files are this structure.
+//
+// Units: a = μ = 1. With shear (Sq finite) the time unit is 1/γ̇ (γ̇ = 1) and B1 = (3/2)Sq
+// (paper 2.10); in still fluid (Sq = +∞, the paper's convention) the time unit is a/B1
+// (B1 = 1). B2 = βB1. Gravity torque T0 = (2/3)B1·G_bh (= G'_bh = G_bh·Sq in shear units,
+// model.md §5), or G'_bh given directly (needed for inert bottom-heavy spheres, Sq = 0).
+// Repulsion α1 = J_sh (shear units) or (2/3)B1·J_sq (paper 3.3); neither: no repulsion.
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <string>
+
+#include "squirmers/assembly/force_balance.hpp"
+#include "squirmers/box/domain.hpp"
+
+namespace squirmers::dynamics {
+
+enum class DomainType { Periodic, Unbounded };
+enum class InitialType { Random, Lattice, Explicit };
+enum class IntegratorType { AB4, DoPri5 };
+enum class SolverChoice { Auto, Dense, Sparse };  // Auto: dense without cutoff, else sparse
+
+struct Scene {
+  // Particles and box. c sets the side L = (4πN/(3c))^(1/3) of the periodic cube, and of the
+  // region filled by the random or lattice start in the unbounded domain.
+  int n = 64;
+  double c = 0.1;
+  DomainType domain = DomainType::Periodic;
+  // Squirming: Sq = 2B1/(3aγ̇) ≥ 0, or +∞ for still fluid; β = B2/B1.
+  double Sq = 0.0;
+  double beta = 0.0;
+  // Bottom-heaviness: at most one of G_bh (squirming scale, needs Sq > 0) and G_bh_shear
+  // (G'_bh, shear scale, needs finite Sq); ĝ the direction of gravity (normalised here).
+  std::optional<double> G_bh;
+  std::optional<double> G_bh_shear;
+  core::Vec3 gravity{0.0, 0.0, -1.0};
+  // Repulsion: at most one of J_sh (needs finite Sq) and J_sq (needs Sq > 0); α2 its range.
+  std::optional<double> J_sh;
+  std::optional<double> J_sq;
+  double alpha2 = 1000.0;
+  // Initial state: random (seeded, non-overlapping, surface gaps ≥ initial_min_gap),
+  // simple cubic lattice (n a perfect cube; orientations random from the seed), or explicit
+  // arrays (n × 3 positions and orientations; orientations are normalised).
+  std::uint64_t seed = 0;
+  InitialType initial = InitialType::Random;
+  double initial_min_gap = 0.01;
+  core::RowMatX3 positions;
+  core::RowMatX3 orientations;
+  // Integrator: fixed-step AB4 (step dt) or adaptive Dormand–Prince 5(4) (absolute error
+  // tolerance tol per step on positions in a and orientations, first trial step dt).
+  IntegratorType integrator = IntegratorType::AB4;
+  double dt = 1e-3;
+  double tol = 1e-6;
+  // Hydrodynamic interaction cutoff (centre distance > 2; +∞: every minimum-image pair).
+  double cutoff = box::kNoCutoff;
+  SolverChoice solver = SolverChoice::Auto;
+
+  // Throws std::invalid_argument naming the field and its allowed range.
+  void validate() const;
+
+  // Derived quantities (valid after validate()).
+  bool sheared() const;       // Sq finite
+  double side() const;        // L
+  double B1() const;
+  double B2() const;
+  double torque() const;      // T0
+  double alpha1() const;
+  box::Domain make_domain() const;
+  assembly::Terms terms() const;
+};
+
+const char* to_string(DomainType);
+const char* to_string(InitialType);
+const char* to_string(IntegratorType);
+const char* to_string(SolverChoice);
+
+}  // namespace squirmers::dynamics

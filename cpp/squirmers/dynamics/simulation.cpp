@@ -1,0 +1,151 @@
+#include "squirmers/dynamics/simulation.hpp"
+
+#include <cmath>
+#include <limits>
+#include <utility>
+
+#include "squirmers/assembly/default_resistance.hpp"
+#include "squirmers/core/errors.hpp"
+#include "squirmers/dynamics/initial_state.hpp"
+
+namespace squirmers::dynamics {
+
+using core::RowMatX3;
+using Eigen::VectorXd;
+
+namespace {
+Scene validated(Scene s) {
+  s.validate();
+  return s;
+}
+using MapX3 = Eigen::Map<RowMatX3>;
+using CMapX3 = Eigen::Map<const RowMatX3>;
+}  // namespace
+
+Simulation::Simulation(Scene scene)
+    : Simulation(std::move(scene), assembly::default_resistance(),
+                 std::make_shared<assembly::SolitarySquirming>()) {}
+
+Simulation::Simulation(Scene scene, assembly::ResistanceFunctions resistance,
+                       std::shared_ptr<const assembly::SquirmingModel> squirming)
+    : scene_(validated(std::move(scene))),
+      balance_(scene_.make_domain(), scene_.terms(), std::move(resistance), std::move(squirming)),
+      n_(scene_.n),
+      min_gap_seen_(std::numeric_limits<double>::infinity()) {
+  auto rhs = [this](const VectorXd& y, double t, VectorXd& f) { this->rhs(y, t, f); };
+  if (scene_.integrator == IntegratorType::AB4)
+    integrator_ = std::make_unique<AdamsBashforth4>(rhs, &Simulation::project, scene_.dt);
+  else
+    integrator_ = std::make_unique<DormandPrince54>(rhs, &Simulation::project, scene_.dt, scene_.tol);
+  Configuration c;
+  switch (scene_.initial) {
+    case InitialType::Random:
+      c = random_configuration(n_, scene_.side(), balance_.domain(), scene_.initial_min_gap,
+                               scene_.seed);
+      break;
+    case InitialType::Lattice:
+      c = lattice_configuration(n_, scene_.side(), scene_.seed);
+      break;
+    case InitialType::Explicit:
+      c = {scene_.positions, scene_.orientations};
+      break;
+  }
+  set_state(c.x, c.e, 0.0);
+  step_ = 0;
+}
+
+State Simulation::state() const {
+  State s;
+  s.x = CMapX3(y_.data(), n_, 3);
+  s.e = CMapX3(y_.data() + 3 * n_, n_, 3);
+  s.t = t_;
+  s.step = step_;
+  s.offset = balance_.domain().offset(t_);
+  return s;
+}
+
+void Simulation::set_state(const RowMatX3& x, const RowMatX3& e, double t) {
+  if (x.rows() != n_)
+    throw std::invalid_argument(core::concat("positions must have shape (", n_, ", 3), got (",
+                                             x.rows(), ", 3)"));
+  if (e.rows() != n_)
+    throw std::invalid_argument(core::concat("orientations must have shape (", n_,
+                                             ", 3), got (", e.rows(), ", 3)"));
+  core::require_finite("t", t);
+  if (!x.allFinite()) throw std::invalid_argument("positions must be finite");
+  for (int i = 0; i < n_; ++i)
+    if (!e.row(i).allFinite() || !(e.row(i).norm() > 0.0))
+      throw std::invalid_argument(core::concat("orientations[", i, "] must be finite and non-zero"));
+  const GapInfo g = smallest_gap(balance_.domain(), x, balance_.domain().offset(t));
+  if (!(g.gap > 0.0))
+    throw std::invalid_argument(core::concat("positions: spheres ", g.i, " and ", g.j,
+                                             " overlap (surface gap ", g.gap, " must be > 0)"));
+  y_.resize(6 * n_);
+  MapX3(y_.data(), n_, 3) = x;
+  MapX3(y_.data() + 3 * n_, n_, 3) = e.rowwise().normalized();
+  t_ = t;
+  integrator_->reset();
+}
+
+RowMatX3 Simulation::wrapped_positions() const {
+  const double delta = balance_.domain().offset(t_);
+  RowMatX3 w(n_, 3);
+  CMapX3 x(y_.data(), n_, 3);
+  for (int i = 0; i < n_; ++i) w.row(i) = balance_.domain().wrap(x.row(i).transpose(), delta).transpose();
+  return w;
+}
+
+void Simulation::velocities(RowMatX3& U, RowMatX3& W) {
+  balance_.solve(CMapX3(y_.data(), n_, 3), CMapX3(y_.data() + 3 * n_, n_, 3),
+                 balance_.domain().offset(t_), U, W);
+}
+
+void Simulation::rhs(const VectorXd& y, double t, VectorXd& f) {
+  CMapX3 x(y.data(), n_, 3), e(y.data() + 3 * n_, n_, 3);
+  balance_.solve(x, e, balance_.domain().offset(t), U_, W_);
+  f.resize(6 * n_);
+  MapX3 dx(f.data(), n_, 3), de(f.data() + 3 * n_, n_, 3);
+  const core::Vec3 w_inf = balance_.omega_inf();
+  const double shear = balance_.terms().shear_rate;
+  for (int i = 0; i < n_; ++i) {
+    dx.row(i) = U_.row(i);
+    dx(i, 0) += shear * x(i, 1);
+    const core::Vec3 w = w_inf + W_.row(i).transpose();
+    de.row(i) = w.cross(e.row(i).transpose()).transpose();
+  }
+}
+
+void Simulation::project(VectorXd& y) {
+  const Eigen::Index n = y.size() / 6;
+  MapX3 e(y.data() + 3 * n, n, 3);
+  e.rowwise().normalize();
+}
+
+void Simulation::record(Trajectory& out) const {
+  out.t.push_back(t_);
+  out.step.push_back(step_);
+  out.x.emplace_back(CMapX3(y_.data(), n_, 3));
+  out.e.emplace_back(CMapX3(y_.data() + 3 * n_, n_, 3));
+  out.min_gap.push_back(
+      smallest_gap(balance_.domain(), CMapX3(y_.data(), n_, 3), balance_.domain().offset(t_)).gap);
+}
+
+Trajectory Simulation::advance(double t_end, long record_every) {
+  core::require_finite("t_end", t_end);
+  if (record_every < 1)
+    throw std::invalid_argument(core::concat("record_every must be >= 1, got ", record_every));
+  Trajectory out;
+  bool last_recorded = false;
+  while (integrator_->step(y_, t_, t_end)) {
+    ++step_;
+    // The last evaluation of every step is at the accepted state, so its pair list's
+    // smallest gap is that state's.
+    min_gap_seen_ = std::min(min_gap_seen_, balance_.min_gap());
+    last_recorded = step_ % record_every == 0;
+    if (last_recorded) record(out);
+  }
+  if (!last_recorded) record(out);
+  return out;
+}
+
+}  // namespace squirmers::dynamics

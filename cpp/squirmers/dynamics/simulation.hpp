@@ -1,0 +1,85 @@
+// The engine: a scene, its state (positions, orientations, time, step, image offset) and
+// the integrator that advances it, over the force balance of model.md §3.
+//
+// Positions are unwrapped (box/domain.hpp); wrapped ones are available for output. The
+// right-hand side is dx_i/dt = u∞(x_i) + U*_i, de_i/dt = (Ω∞ + Ω*_i) × e_i (model.md §9).
+// Results are bit-for-bit reproducible for a given scene, seed and build: one thread, fixed
+// summation order (pairs sorted), seeded initial states.
+#pragma once
+
+#include <memory>
+#include <vector>
+
+#include "squirmers/assembly/force_balance.hpp"
+#include "squirmers/dynamics/integrators.hpp"
+#include "squirmers/dynamics/scene.hpp"
+
+namespace squirmers::dynamics {
+
+struct State {
+  core::RowMatX3 x;  // (N, 3) unwrapped positions, a
+  core::RowMatX3 e;  // (N, 3) unit orientations
+  double t = 0.0;    // time (1/γ̇ in shear, a/B1 in still fluid)
+  long step = 0;     // accepted steps since the start
+  double offset = 0.0;  // Lees–Edwards image offset δ(t)
+};
+
+// States recorded by advance(): times, step numbers, (N, 3) positions and orientations, and
+// the smallest surface gap of each recorded state (all pairs, minimum image).
+struct Trajectory {
+  std::vector<double> t;
+  std::vector<long> step;
+  std::vector<core::RowMatX3> x;
+  std::vector<core::RowMatX3> e;
+  std::vector<double> min_gap;
+};
+
+class Simulation {
+ public:
+  // With the default inert resistance functions and no squirming interactions
+  // (assembly::SolitarySquirming) until the squirmer pair database exists.
+  explicit Simulation(Scene scene);
+  Simulation(Scene scene, assembly::ResistanceFunctions resistance,
+             std::shared_ptr<const assembly::SquirmingModel> squirming);
+
+  const Scene& scene() const { return scene_; }
+  const box::Domain& domain() const { return balance_.domain(); }
+  State state() const;
+  // Positions (N, 3), orientations (N, 3, normalised here) and time. Throws
+  // std::invalid_argument for wrong shapes, non-finite values or overlapping spheres.
+  void set_state(const core::RowMatX3& x, const core::RowMatX3& e, double t);
+  // The image of every position inside [0, L)³ (periodic) or the positions (unbounded).
+  core::RowMatX3 wrapped_positions() const;
+
+  // U* and Ω* (N × 3 each) of the current state.
+  void velocities(core::RowMatX3& U, core::RowMatX3& W);
+
+  // Advance to t_end, recording the state after every record_every-th step (counted from
+  // the start of the run) and the final state. The fixed-step scheme takes whole steps only
+  // and stops at the last one not beyond t_end. Throws core::SimulationError if a step
+  // cannot be taken; the state is then the last accepted one.
+  Trajectory advance(double t_end, long record_every);
+
+  // Smallest surface gap seen in accepted states since construction (∞ if none).
+  double min_gap_seen() const { return min_gap_seen_; }
+  long evaluations() const { return integrator_->evaluations(); }
+  long rejected_steps() const { return integrator_->rejected(); }
+  assembly::ForceBalance& force_balance() { return balance_; }
+
+ private:
+  void rhs(const Eigen::VectorXd& y, double t, Eigen::VectorXd& f);
+  static void project(Eigen::VectorXd& y);
+  void record(Trajectory& out) const;
+
+  Scene scene_;
+  assembly::ForceBalance balance_;
+  std::unique_ptr<Integrator> integrator_;
+  int n_;
+  Eigen::VectorXd y_;  // [x row-major (3N), e row-major (3N)]
+  double t_ = 0.0;
+  long step_ = 0;
+  double min_gap_seen_;
+  core::RowMatX3 U_, W_;
+};
+
+}  // namespace squirmers::dynamics
