@@ -16,6 +16,10 @@ std::vector<ResistanceScalars> evaluate_scalars(const box::PairList& pairs,
     const auto& p = pairs[k];
     if (!(p.r > 2.0)) throw OverlapError(p.i, p.j, p.r - 2.0);
     out[k] = functions(p.r);
+    for (double v : out[k])
+      if (!std::isfinite(v))
+        throw core::SimulationError(core::concat("non-finite resistance function of particles ",
+                                                 p.i, " and ", p.j, " at s = r/a = ", p.r));
   }
   return out;
 }

@@ -14,8 +14,11 @@ namespace squirmers::dynamics {
 
 using core::Vec3;
 
-Configuration random_configuration(int n, double side, const box::Domain& domain,
-                                   double min_gap, std::uint64_t seed) {
+Configuration random_configuration(int n, double side, bool periodic, double min_gap,
+                                   std::uint64_t seed) {
+  // At t = 0 the Lees–Edwards offset is 0: the plain periodic cube.
+  const box::Domain domain =
+      periodic ? box::Domain::lees_edwards(side, 0.0) : box::Domain::unbounded();
   Random rng(seed);
   Configuration c;
   c.x.resize(n, 3);
@@ -27,7 +30,6 @@ Configuration random_configuration(int n, double side, const box::Domain& domain
   const double h = side / nc;
   std::vector<std::vector<int>> cells(static_cast<size_t>(nc) * nc * nc);
   auto cell_of = [&](double v) { return std::min(nc - 1, static_cast<int>(v / h)); };
-  const bool periodic = domain.periodic();
   const long max_tries = 1'000'000;
   for (int p = 0; p < n; ++p) {
     long tries = 0;

@@ -14,11 +14,11 @@ struct Configuration {
   core::RowMatX3 e;  // (N, 3) unit orientations
 };
 
-// N centres uniform in the cube [0, L)³, each accepted when its (minimum-image, for a
-// periodic domain) surface gap to every earlier one is ≥ min_gap; orientations uniform on
-// the sphere. Throws std::invalid_argument when a sphere cannot be placed in 10⁶ tries.
-Configuration random_configuration(int n, double side, const box::Domain& domain,
-                                   double min_gap, std::uint64_t seed);
+// N centres uniform in the cube [0, L)³, each accepted when its surface gap to every
+// earlier one (minimum image if periodic) is ≥ min_gap; orientations uniform on the sphere.
+// Throws std::invalid_argument when a sphere cannot be placed in 10⁶ tries.
+Configuration random_configuration(int n, double side, bool periodic, double min_gap,
+                                   std::uint64_t seed);
 
 // m³ = N centres at ((i + 1/2)h, (j + 1/2)h, (k + 1/2)h), h = L/m; orientations uniform.
 Configuration lattice_configuration(int n, double side, std::uint64_t seed);

@@ -40,7 +40,7 @@ Simulation::Simulation(Scene scene, assembly::ResistanceFunctions resistance,
   Configuration c;
   switch (scene_.initial) {
     case InitialType::Random:
-      c = random_configuration(n_, scene_.side(), balance_.domain(), scene_.initial_min_gap,
+      c = random_configuration(n_, scene_.side(), balance_.domain().periodic(), scene_.initial_min_gap,
                                scene_.seed);
       break;
     case InitialType::Lattice:
