@@ -7,8 +7,13 @@
 
 namespace py = pybind11;
 
+void bind_box(py::module_& m);
+void bind_dynamics(py::module_& m);
+
 PYBIND11_MODULE(_core, m) {
   m.doc() = "squirmers C++ core (see ARCHITECTURE.md)";
   py::register_exception<squirmers::core::SimulationError>(m, "SimulationError",
                                                            PyExc_RuntimeError);
+  bind_box(m);
+  bind_dynamics(m);
 }

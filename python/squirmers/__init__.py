@@ -5,8 +5,10 @@ Internal units: sphere radius a = 1, viscosity mu = 1, time 1/shear rate.
 """
 
 from . import _core
+from .dynamics import Simulation, State, Trajectory
+from .scene import Scene
 
 __version__ = "0.1.0"
 SimulationError = _core.SimulationError
 
-__all__ = ["SimulationError", "__version__"]
+__all__ = ["Scene", "Simulation", "SimulationError", "State", "Trajectory", "__version__"]

@@ -64,7 +64,7 @@ State Simulation::state() const {
   return s;
 }
 
-void Simulation::set_state(const RowMatX3& x, const RowMatX3& e, double t) {
+void Simulation::set_state(box::ConstRefX3 x, box::ConstRefX3 e, double t) {
   if (x.rows() != n_)
     throw std::invalid_argument(core::concat("positions must have shape (", n_, ", 3), got (",
                                              x.rows(), ", 3)"));

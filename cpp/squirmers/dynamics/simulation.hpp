@@ -47,7 +47,7 @@ class Simulation {
   State state() const;
   // Positions (N, 3), orientations (N, 3, normalised here) and time. Throws
   // std::invalid_argument for wrong shapes, non-finite values or overlapping spheres.
-  void set_state(const core::RowMatX3& x, const core::RowMatX3& e, double t);
+  void set_state(box::ConstRefX3 x, box::ConstRefX3 e, double t);
   // The image of every position inside [0, L)³ (periodic) or the positions (unbounded).
   core::RowMatX3 wrapped_positions() const;
 

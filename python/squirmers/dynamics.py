@@ -1,0 +1,115 @@
+"""The engine: ``Simulation(scene)`` over the C++ ``squirmers::dynamics::Simulation``.
+
+Equation of motion (model.md §3): 0 = -R.U* + Phi:E_inf + F_sq + F_tor + F_rep, solved
+for U* = (U - u_inf(x), Omega - Omega_inf) each step; positions and orientations advance by
+dx/dt = u_inf(x) + U*, de/dt = (Omega_inf + Omega*) x e (model.md §9).
+
+Squirming interactions between pairs await the squirmer pair database: until then every
+squirmer feels its solitary squirming force 4 pi mu a B1 e only (exact for isolated
+squirmers); hydrodynamic interactions of the spheres as inert bodies (R, Phi) are complete.
+
+Units: a = mu = 1; time 1/shear rate (shear) or a/B1 (still fluid). Arrays are (N, 3)
+float64; positions are unwrapped (see ``wrapped_positions``).
+"""
+
+from __future__ import annotations
+
+import dataclasses
+
+import numpy as np
+
+from . import _core
+from .scene import Scene
+
+
+@dataclasses.dataclass(frozen=True)
+class State:
+    """positions (N, 3) unwrapped, orientations (N, 3) unit, time t, step count, and the
+    Lees-Edwards image offset delta(t) = (shear rate * L * t) mod L."""
+
+    positions: np.ndarray
+    orientations: np.ndarray
+    t: float
+    step: int
+    offset: float
+
+
+@dataclasses.dataclass(frozen=True)
+class Trajectory:
+    """Recorded states: t (M,), step (M,), positions (M, N, 3), orientations (M, N, 3) and
+    the smallest surface gap r/a - 2 of each state, min_gap (M,)."""
+
+    t: np.ndarray
+    step: np.ndarray
+    positions: np.ndarray
+    orientations: np.ndarray
+    min_gap: np.ndarray
+
+
+class Simulation:
+    """A scene and its state, advanced by the scene's integrator.
+
+    Results are bit-for-bit reproducible for a given scene, seed and build.
+    Raises ``squirmers.SimulationError`` (a RuntimeError) when a step cannot be taken
+    (overlap, non-finite value), naming the pair, the gap and the time.
+    """
+
+    def __init__(self, scene: Scene):
+        self._scene = scene
+        self._cpp_obj = _core.dynamics.Simulation(scene.to_core())
+
+    @property
+    def scene(self) -> Scene:
+        return self._scene
+
+    @property
+    def state(self) -> State:
+        x, e, t, step, offset = self._cpp_obj.state()
+        return State(x, e, t, step, offset)
+
+    def set_state(self, positions, orientations, t: float | None = None) -> None:
+        """Set positions (N, 3), orientations (N, 3; normalised here) and time (default:
+        keep the current time). The multistep history is restarted."""
+        x = np.ascontiguousarray(positions, dtype=np.float64)
+        e = np.ascontiguousarray(orientations, dtype=np.float64)
+        for name, a in (("positions", x), ("orientations", e)):
+            if a.ndim != 2 or a.shape[1] != 3:
+                raise ValueError(f"{name} must have shape (N, 3), got {a.shape}")
+        self._cpp_obj.set_state(x, e, self.state.t if t is None else float(t))
+
+    def wrapped_positions(self) -> np.ndarray:
+        """(N, 3) images of the positions inside [0, L)^3 (periodic domain)."""
+        return self._cpp_obj.wrapped_positions()
+
+    def velocities(self) -> tuple[np.ndarray, np.ndarray]:
+        """U* (N, 3) and Omega* (N, 3) of the current state, relative to the background
+        flow, in a shear rate (or B1) units."""
+        return self._cpp_obj.velocities()
+
+    def advance(self, t_end: float, record_every: int = 1) -> Trajectory:
+        """Advance to ``t_end``, recording the state after every ``record_every``-th step
+        (counted from the start of the run) and the final state. The fixed-step scheme
+        takes whole steps only."""
+        t, step, x, e, gap = self._cpp_obj.advance(float(t_end), int(record_every))
+        return Trajectory(t, step, x, e, gap)
+
+    @property
+    def min_gap_seen(self) -> float:
+        """Smallest surface gap of any accepted state so far (inf if no pairs)."""
+        return self._cpp_obj.min_gap_seen
+
+    @property
+    def evaluations(self) -> int:
+        """Right-hand-side evaluations (force balance solves) so far."""
+        return self._cpp_obj.evaluations
+
+    @property
+    def rejected_steps(self) -> int:
+        return self._cpp_obj.rejected_steps
+
+    def timings(self) -> dict:
+        """Seconds in pair search, assembly and solve, and the number of solves."""
+        return self._cpp_obj.timings()
+
+
+__all__ = ["Simulation", "State", "Trajectory"]

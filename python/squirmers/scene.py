@@ -1,0 +1,134 @@
+"""The scene: one validated description of what is simulated.
+
+Mirrors ``squirmers::dynamics::Scene`` (cpp/squirmers/dynamics/scene.hpp) field for field;
+the C++ struct validates (``ValueError`` naming the key and its allowed range). The TOML
+scene files are this same structure.
+
+Units (model.md §1): sphere radius a = 1, viscosity mu = 1. With shear (``Sq`` finite) the
+time unit is 1/shear rate and B1 = (3/2) Sq; in still fluid (``Sq = inf``, the paper's
+convention) the time unit is a/B1 (B1 = 1). B2 = beta * B1. Gravity torque
+T0 = (2/3) B1 G_bh, or ``G_bh_shear`` = G'_bh = G_bh * Sq given directly (inert
+bottom-heavy spheres). Repulsion alpha1 = ``J_sh`` (shear units) or (2/3) B1 ``J_sq``;
+neither: no repulsion.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+from typing import Any, Optional
+
+import numpy as np
+
+from . import _core
+
+_DOMAINS = ("periodic", "unbounded")
+_INITIAL = ("random", "lattice", "explicit")
+_INTEGRATORS = ("ab4", "dopri5")
+_SOLVERS = ("auto", "dense", "sparse")
+
+
+def _choice(name: str, value: str, allowed: tuple[str, ...]) -> str:
+    if value not in allowed:
+        raise ValueError(f"{name} must be one of {', '.join(allowed)}; got {value!r}")
+    return value
+
+
+@dataclasses.dataclass
+class Scene:
+    """What is simulated, in the paper's dimensionless groups.
+
+    Particles and box: ``n`` squirmers at volume fraction ``c``; the cube side is
+    L = (4 pi n / (3 c))^(1/3) (periodic Lees-Edwards box, or the region filled by the
+    random/lattice start in the ``unbounded`` domain).
+    Squirming: ``Sq`` = 2 B1 / (3 a shear rate) >= 0 (``inf``: still fluid), ``beta`` = B2/B1.
+    Gravity: at most one of ``G_bh`` and ``G_bh_shear``; ``gravity`` is the direction g-hat.
+    Repulsion: at most one of ``J_sh`` and ``J_sq``; ``alpha2`` its range (paper 2.6).
+    Initial state: ``random`` (seeded, surface gaps >= ``initial_min_gap``), ``lattice``
+    (simple cubic, n a perfect cube) or ``explicit`` (``positions``, ``orientations``,
+    (n, 3) arrays).
+    Integrator: ``ab4`` (fixed step ``dt``) or ``dopri5`` (adaptive, absolute error
+    tolerance ``tol`` per step, first trial step ``dt``).
+    ``cutoff``: hydrodynamic interaction cutoff, centre distance > 2 (``inf``: every
+    minimum-image pair, as in the paper); ``solver``: ``auto`` (dense without a cutoff,
+    sparse with one), ``dense`` or ``sparse``.
+    """
+
+    n: int = 64
+    c: float = 0.1
+    domain: str = "periodic"
+    Sq: float = 0.0
+    beta: float = 0.0
+    G_bh: Optional[float] = None
+    G_bh_shear: Optional[float] = None
+    gravity: tuple[float, float, float] = (0.0, 0.0, -1.0)
+    J_sh: Optional[float] = None
+    J_sq: Optional[float] = None
+    alpha2: float = 1000.0
+    seed: int = 0
+    initial: str = "random"
+    initial_min_gap: float = 0.01
+    positions: Optional[Any] = None
+    orientations: Optional[Any] = None
+    integrator: str = "ab4"
+    dt: float = 1e-3
+    tol: float = 1e-6
+    cutoff: float = math.inf
+    solver: str = "auto"
+
+    def to_core(self) -> _core.dynamics.Scene:
+        """The validated C++ scene (raises ValueError naming the bad key)."""
+        s = _core.dynamics.Scene()
+        s.n = int(self.n)
+        s.c = float(self.c)
+        s.domain = getattr(_core.dynamics.DomainType, _choice("domain", self.domain, _DOMAINS))
+        s.Sq = float(self.Sq)
+        s.beta = float(self.beta)
+        s.G_bh = None if self.G_bh is None else float(self.G_bh)
+        s.G_bh_shear = None if self.G_bh_shear is None else float(self.G_bh_shear)
+        g = np.asarray(self.gravity, dtype=float)
+        if g.shape != (3,):
+            raise ValueError(f"gravity must be a 3-vector, got shape {g.shape}")
+        s.gravity = g
+        s.J_sh = None if self.J_sh is None else float(self.J_sh)
+        s.J_sq = None if self.J_sq is None else float(self.J_sq)
+        s.alpha2 = float(self.alpha2)
+        if int(self.seed) < 0:
+            raise ValueError(f"seed must be >= 0, got {self.seed}")
+        s.seed = int(self.seed)
+        s.initial = getattr(_core.dynamics.InitialType, _choice("initial", self.initial, _INITIAL))
+        s.initial_min_gap = float(self.initial_min_gap)
+        for key in ("positions", "orientations"):
+            value = getattr(self, key)
+            if value is not None:
+                a = np.ascontiguousarray(value, dtype=float)
+                if a.ndim != 2 or a.shape[1] != 3:
+                    raise ValueError(f"{key} must have shape (n, 3), got {a.shape}")
+                setattr(s, key, a)
+        s.integrator = getattr(
+            _core.dynamics.IntegratorType, _choice("integrator", self.integrator, _INTEGRATORS)
+        )
+        s.dt = float(self.dt)
+        s.tol = float(self.tol)
+        s.cutoff = float(self.cutoff)
+        s.solver = getattr(_core.dynamics.SolverChoice, _choice("solver", self.solver, _SOLVERS))
+        s.validate()
+        return s
+
+    def validate(self) -> None:
+        """Raise ValueError naming the key and its allowed range if the scene is invalid."""
+        self.to_core()
+
+    @property
+    def side(self) -> float:
+        """Cube side L = (4 pi n / (3 c))^(1/3), in a."""
+        return (4.0 * math.pi * self.n / (3.0 * self.c)) ** (1.0 / 3.0)
+
+    @classmethod
+    def from_dict(cls, data: dict[str, Any]) -> Scene:
+        """A scene from a mapping of field names (unknown keys are a ValueError)."""
+        known = {f.name for f in dataclasses.fields(cls)}
+        unknown = sorted(set(data) - known)
+        if unknown:
+            raise ValueError(f"unknown scene keys: {', '.join(unknown)}")
+        return cls(**data)
