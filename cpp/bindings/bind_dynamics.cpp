@@ -40,7 +40,8 @@ void bind_dynamics(py::module_& m) {
   py::enum_<SolverChoice>(d, "SolverChoice")
       .value("auto", SolverChoice::Auto)
       .value("dense", SolverChoice::Dense)
-      .value("sparse", SolverChoice::Sparse);
+      .value("sparse", SolverChoice::Sparse)
+      .value("iterative", SolverChoice::Iterative);
 
   py::class_<Scene>(d, "Scene")
       .def(py::init<>())
@@ -65,6 +66,7 @@ void bind_dynamics(py::module_& m) {
       .def_readwrite("tol", &Scene::tol)
       .def_readwrite("cutoff", &Scene::cutoff)
       .def_readwrite("solver", &Scene::solver)
+      .def_readwrite("solver_tol", &Scene::solver_tol)
       .def("validate", &Scene::validate)
       .def_property_readonly("side", &Scene::side)
       .def_property_readonly("B1", &Scene::B1)
@@ -118,6 +120,7 @@ void bind_dynamics(py::module_& m) {
              out["assembly"] = t.assembly;
              out["solve"] = t.solve;
              out["calls"] = t.calls;
+             out["iterations"] = t.iterations;
              return out;
            })
       .def("reset_timings", [](Simulation& s) { s.force_balance().reset_timings(); });

@@ -185,6 +185,14 @@ TEST(Pairs, SparseSolveEqualsDense) {
   b.velocities(U1, W1);
   EXPECT_LT((U0 - U1).cwiseAbs().maxCoeff(), 1e-9);
   EXPECT_LT((W0 - W1).cwiseAbs().maxCoeff(), 1e-9);
+  // Conjugate gradients to relative residual 1e-12: error ≤ κ(R)·1e-12·|U*|, κ ≲ 1e3 here.
+  s.solver = SolverChoice::Iterative;
+  s.solver_tol = 1e-12;
+  Simulation c = make(s);
+  c.velocities(U1, W1);
+  EXPECT_LT((U0 - U1).cwiseAbs().maxCoeff(), 1e-9);
+  EXPECT_LT((W0 - W1).cwiseAbs().maxCoeff(), 1e-9);
+  EXPECT_GT(c.force_balance().timings().iterations, 0);
 }
 
 TEST(Pairs, AdamsBashforthFourthOrderOnTwoBodies) {

@@ -25,7 +25,7 @@ from . import _core
 _DOMAINS = ("periodic", "unbounded")
 _INITIAL = ("random", "lattice", "explicit")
 _INTEGRATORS = ("ab4", "dopri5")
-_SOLVERS = ("auto", "dense", "sparse")
+_SOLVERS = ("auto", "dense", "sparse", "iterative")
 
 
 def _choice(name: str, value: str, allowed: tuple[str, ...]) -> str:
@@ -51,7 +51,8 @@ class Scene:
     tolerance ``tol`` per step, first trial step ``dt``).
     ``cutoff``: hydrodynamic interaction cutoff, centre distance > 2 (``inf``: every
     minimum-image pair, as in the paper); ``solver``: ``auto`` (dense without a cutoff,
-    sparse with one), ``dense`` or ``sparse``.
+    sparse direct with one), ``dense``, ``sparse`` or ``iterative`` (conjugate gradients
+    with incomplete Cholesky, to relative residual ``solver_tol``).
     """
 
     n: int = 64
@@ -75,6 +76,7 @@ class Scene:
     tol: float = 1e-6
     cutoff: float = math.inf
     solver: str = "auto"
+    solver_tol: float = 1e-10
 
     def to_core(self) -> _core.dynamics.Scene:
         """The validated C++ scene (raises ValueError naming the bad key)."""
@@ -112,6 +114,7 @@ class Scene:
         s.tol = float(self.tol)
         s.cutoff = float(self.cutoff)
         s.solver = getattr(_core.dynamics.SolverChoice, _choice("solver", self.solver, _SOLVERS))
+        s.solver_tol = float(self.solver_tol)
         s.validate()
         return s
 

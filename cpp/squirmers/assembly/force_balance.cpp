@@ -28,6 +28,7 @@ void Terms::validate() const {
   core::require_in("alpha1", alpha1, 0.0, 1e300);
   core::require_greater("alpha2", alpha2, 0.0);
   if (!(std::isinf(cutoff) && cutoff > 0)) core::require_greater("cutoff", cutoff, 2.0);
+  core::require_in("iterative_tol", iterative_tol, 1e-16, 1e-2);
 }
 
 ForceBalance::ForceBalance(box::Domain domain, Terms terms, ResistanceFunctions resistance,
@@ -86,10 +87,16 @@ void ForceBalance::solve(box::ConstRefX3 x, box::ConstRefX3 e, double delta, cor
   if (!rhs_.allFinite())
     throw core::SimulationError("non-finite force or torque in the right-hand side");
 
-  if (terms_.solver == SolverKind::Dense) {
-    solve_dense(n, f);
-  } else {
-    solve_sparse(n, f);
+  switch (terms_.solver) {
+    case SolverKind::Dense:
+      solve_dense(n, f);
+      break;
+    case SolverKind::Sparse:
+      solve_sparse(n, f);
+      break;
+    case SolverKind::Iterative:
+      solve_iterative(n, f);
+      break;
   }
   if (!sol_.allFinite()) throw core::SimulationError("non-finite velocity from the solve");
   U.resize(n, 3);
@@ -128,6 +135,33 @@ void ForceBalance::solve_sparse(int n, const std::vector<ResistanceScalars>& f) 
   if (sparse_.info() != Eigen::Success)
     throw core::SimulationError("resistance matrix R is not positive definite (sparse Cholesky)");
   sol_ = sparse_.solve(rhs_);
+  timings_.solve += seconds_since(t0);
+}
+
+}  // namespace squirmers::assembly
+
+namespace squirmers::assembly {
+
+void ForceBalance::solve_iterative(int n, const std::vector<ResistanceScalars>& f) {
+  auto t0 = std::chrono::steady_clock::now();
+  const Eigen::SparseMatrix<double> r = assemble_R_sparse(n, pairs_, f);
+  timings_.assembly += seconds_since(t0);
+  t0 = std::chrono::steady_clock::now();
+  cg_.setTolerance(terms_.iterative_tol);
+  cg_.setMaxIterations(20 * 6 * n);
+  cg_.compute(r);
+  if (cg_.info() != Eigen::Success)
+    throw core::SimulationError("incomplete Cholesky preconditioner failed");
+  // Warm start from the previous solution (the state changes little between evaluations).
+  if (sol_.size() == rhs_.size())
+    sol_ = cg_.solveWithGuess(rhs_, Eigen::VectorXd(sol_));
+  else
+    sol_ = cg_.solve(rhs_);
+  timings_.iterations += cg_.iterations();
+  if (cg_.info() != Eigen::Success)
+    throw core::SimulationError(core::concat("conjugate gradients did not reach relative residual ",
+                                             terms_.iterative_tol, " in ", cg_.iterations(),
+                                             " iterations (error ", cg_.error(), ")"));
   timings_.solve += seconds_since(t0);
 }
 

@@ -15,6 +15,7 @@
 // unchanged) when a cutoff makes R sparse. Units a = μ = 1.
 #pragma once
 
+#include <Eigen/IterativeLinearSolvers>
 #include <Eigen/SparseCholesky>
 #include <limits>
 #include <memory>
@@ -26,7 +27,10 @@
 
 namespace squirmers::assembly {
 
-enum class SolverKind { Dense, Sparse };
+// Dense: LLT of the full R. Sparse: sparse direct Cholesky. Iterative: conjugate gradients
+// on the sparse R, preconditioned by an incomplete Cholesky factor and started from the
+// previous solution, to relative residual iterative_tol.
+enum class SolverKind { Dense, Sparse, Iterative };
 
 struct Terms {
   double shear_rate = 0.0;           // γ̇: 1 in shear units, 0 in still fluid
@@ -36,6 +40,7 @@ struct Terms {
   double alpha1 = 0.0, alpha2 = 1000.0;  // repulsion strength and range
   double cutoff = box::kNoCutoff;    // hydrodynamic interaction cutoff, centre distance (> 2)
   SolverKind solver = SolverKind::Dense;
+  double iterative_tol = 1e-10;      // relative residual |R·U* − rhs|/|rhs| (Iterative)
   void validate() const;  // std::invalid_argument naming the field and its range
 };
 
@@ -45,6 +50,7 @@ struct Timings {
   double assembly = 0.0;  // resistance scalars, R, right-hand side
   double solve = 0.0;     // Cholesky factorisation and substitution
   long calls = 0;
+  long iterations = 0;    // conjugate-gradient iterations (Iterative)
 };
 
 class ForceBalance {
@@ -77,6 +83,7 @@ class ForceBalance {
  private:
   void solve_dense(int n, const std::vector<ResistanceScalars>& f);
   void solve_sparse(int n, const std::vector<ResistanceScalars>& f);
+  void solve_iterative(int n, const std::vector<ResistanceScalars>& f);
 
   box::Domain domain_;
   Terms terms_;
@@ -88,6 +95,9 @@ class ForceBalance {
   Eigen::MatrixXd dense_;
   Eigen::SimplicialLLT<Eigen::SparseMatrix<double>, Eigen::Lower> sparse_;
   std::vector<std::pair<int, int>> pattern_;  // pair pattern of the sparse analysis
+  Eigen::ConjugateGradient<Eigen::SparseMatrix<double>, Eigen::Lower,
+                           Eigen::IncompleteCholesky<double, Eigen::Lower>>
+      cg_;
   Timings timings_;
 };
 

@@ -69,8 +69,9 @@ void Scene::validate() const {
       throw std::invalid_argument(concat("cutoff must lie in (2, L/2 = ", 0.5 * side(),
                                          "] or be inf, got ", cutoff));
   }
-  if (solver == SolverChoice::Sparse && std::isinf(cutoff))
-    throw std::invalid_argument("solver 'sparse' needs a finite cutoff");
+  if ((solver == SolverChoice::Sparse || solver == SolverChoice::Iterative) && std::isinf(cutoff))
+    throw std::invalid_argument(core::concat("solver '", to_string(solver), "' needs a finite cutoff"));
+  require_in("solver_tol", solver_tol, 1e-16, 1e-2);
 }
 
 bool Scene::sheared() const { return std::isfinite(Sq); }
@@ -104,9 +105,21 @@ assembly::Terms Scene::terms() const {
   t.alpha1 = alpha1();
   t.alpha2 = alpha2;
   t.cutoff = cutoff;
-  const bool sparse = solver == SolverChoice::Sparse ||
-                      (solver == SolverChoice::Auto && std::isfinite(cutoff));
-  t.solver = sparse ? assembly::SolverKind::Sparse : assembly::SolverKind::Dense;
+  switch (solver) {
+    case SolverChoice::Auto:
+      t.solver = std::isfinite(cutoff) ? assembly::SolverKind::Sparse : assembly::SolverKind::Dense;
+      break;
+    case SolverChoice::Dense:
+      t.solver = assembly::SolverKind::Dense;
+      break;
+    case SolverChoice::Sparse:
+      t.solver = assembly::SolverKind::Sparse;
+      break;
+    case SolverChoice::Iterative:
+      t.solver = assembly::SolverKind::Iterative;
+      break;
+  }
+  t.iterative_tol = solver_tol;
   return t;
 }
 
@@ -116,7 +129,13 @@ const char* to_string(InitialType i) {
 }
 const char* to_string(IntegratorType i) { return i == IntegratorType::AB4 ? "ab4" : "dopri5"; }
 const char* to_string(SolverChoice s) {
-  return s == SolverChoice::Auto ? "auto" : (s == SolverChoice::Dense ? "dense" : "sparse");
+  switch (s) {
+    case SolverChoice::Auto: return "auto";
+    case SolverChoice::Dense: return "dense";
+    case SolverChoice::Sparse: return "sparse";
+    case SolverChoice::Iterative: return "iterative";
+  }
+  return "";
 }
 
 }  // namespace squirmers::dynamics

@@ -21,7 +21,8 @@ namespace squirmers::dynamics {
 enum class DomainType { Periodic, Unbounded };
 enum class InitialType { Random, Lattice, Explicit };
 enum class IntegratorType { AB4, DoPri5 };
-enum class SolverChoice { Auto, Dense, Sparse };  // Auto: dense without cutoff, else sparse
+// Auto: dense without a cutoff, sparse direct with one (assembly::SolverKind).
+enum class SolverChoice { Auto, Dense, Sparse, Iterative };
 
 struct Scene {
   // Particles and box. c sets the side L = (4πN/(3c))^(1/3) of the periodic cube, and of the
@@ -57,6 +58,7 @@ struct Scene {
   // Hydrodynamic interaction cutoff (centre distance > 2; +∞: every minimum-image pair).
   double cutoff = box::kNoCutoff;
   SolverChoice solver = SolverChoice::Auto;
+  double solver_tol = 1e-10;  // relative residual of the iterative solver
 
   // Throws std::invalid_argument naming the field and its allowed range.
   void validate() const;
