@@ -1,0 +1,94 @@
+"""Seconds per step of the engine against N, with every pair and with a cutoff, split into
+pair search, assembly (resistance scalars, R, right-hand side) and solve, beside the flop
+floor of the solve.
+
+Scene: the paper's (model.md §1, §10): c = 0.1, Sq = 1, beta = 5, J_sh = 1e-2,
+alpha2 = 1000, random start (surface gaps >= 0.01), AB4 with dt = 1e-3. Each case takes a
+few steps (the RK4 start included, so every step costs one to four solves); the table
+reports medians over steps of the per-evaluation cost.
+
+Floor: a dense Cholesky of the 6N x 6N matrix costs (6N)^3/3 flops; at the single-core
+dense matrix-multiply rate measured here (numpy, one BLAS thread) that is the fastest any
+dense solve can be. The sparse and iterative solves have no such simple floor; their
+nonzeros are listed instead.
+
+Usage: OPENBLAS_NUM_THREADS=1 python benchmarks/step_cost.py > benchmarks/results/step_cost.txt
+"""
+
+from __future__ import annotations
+
+import os
+import platform
+import subprocess
+import time
+
+os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")
+os.environ.setdefault("OMP_NUM_THREADS", "1")
+
+import numpy as np  # noqa: E402
+
+from squirmers import Scene, Simulation  # noqa: E402
+
+
+def gemm_rate() -> float:
+    """Single-thread double-precision matrix-multiply rate, flop/s (best of 3)."""
+    n = 1024
+    a = np.random.default_rng(0).standard_normal((n, n))
+    best = np.inf
+    for _ in range(3):
+        t0 = time.perf_counter()
+        a @ a
+        best = min(best, time.perf_counter() - t0)
+    return 2.0 * n**3 / best
+
+
+def per_evaluation(n: int, cutoff: float, solver: str, evaluations: int) -> dict:
+    scene = Scene(n=n, c=0.1, Sq=1.0, beta=5.0, J_sh=1e-2, alpha2=1000.0, seed=1,
+                  cutoff=cutoff, solver=solver, dt=1e-3)
+    sim = Simulation(scene)
+    rows = []
+    # Warm-up evaluation (allocations, first sparse analysis), then one at a time.
+    sim.velocities()
+    for _ in range(evaluations):
+        before = sim.timings()
+        t0 = time.perf_counter()
+        sim.advance(sim.state.t + scene.dt, 1)
+        wall = time.perf_counter() - t0
+        after = sim.timings()
+        calls = after["calls"] - before["calls"]
+        rows.append({k: (after[k] - before[k]) / calls for k in ("pairs", "assembly", "solve")}
+                    | {"wall": wall / calls,
+                       "iterations": (after["iterations"] - before["iterations"]) / calls})
+    med = {k: float(np.median([r[k] for r in rows])) for k in rows[0]}
+    return med
+
+
+def main() -> None:
+    model = subprocess.run(["lscpu"], capture_output=True, text=True).stdout
+    model = next((ln.split(":", 1)[1].strip() for ln in model.splitlines()
+                  if ln.startswith("Model name")), platform.processor())
+    rate = gemm_rate()
+    print(f"# machine: {platform.machine()}, {os.cpu_count()} cores, {model}; one thread")
+    print(f"# single-core dense GEMM rate: {rate / 1e9:.1f} Gflop/s")
+    print("# per evaluation of the force balance (one solve), medians over steps; seconds")
+    print(f"{'N':>5} {'interactions':>14} {'solver':>9} {'search':>9} {'assembly':>9} "
+          f"{'solve':>9} {'total':>9} {'CG its':>7} {'dense floor':>11}")
+    cases = [
+        (64, np.inf, "dense", 20), (512, np.inf, "dense", 3),
+        (64, 4.0, "sparse", 20), (512, 4.0, "sparse", 5), (4096, 4.0, "sparse", 2),
+        (64, 4.0, "iterative", 20), (512, 4.0, "iterative", 10), (4096, 4.0, "iterative", 5),
+    ]
+    for n, cutoff, solver, evals in cases:
+        floor = (6 * n) ** 3 / 3 / rate
+        r = per_evaluation(n, cutoff, solver, evals)
+        label = "every pair" if np.isinf(cutoff) else f"cutoff {cutoff:g}a"
+        print(f"{n:>5} {label:>14} {solver:>9} {r['pairs']:9.2e} {r['assembly']:9.2e} "
+              f"{r['solve']:9.2e} {r['wall']:9.2e} {r['iterations']:7.1f} {floor:11.2e}",
+              flush=True)
+    n = 4096
+    print(f"{n:>5} {'every pair':>14} {'dense':>9} {'(not run: R is 24576^2, 4.8 GB)':>41} "
+          f"{(6 * n) ** 3 / 3 / rate:11.2e}")
+
+
+if __name__ == "__main__":
+    main()
