@@ -134,10 +134,10 @@ TEST(Exact, ContinuousAtHandOver) {
   const double xi = kHandOverXi;
   const Scalars near = near_contact(xi), all_s = default_series_forms().all_s(2 + xi);
   for (int i = 0; i < kNumScalars; ++i)
-    // Measured max jump 2e-6 (docs/resistance.md, the truncation of the 150-term all-s
-    // form there); 5e-6 absolute is < 5e-6 relative for every scalar of size >= 1 and
-    // bounds the step any integrator sees.
-    EXPECT_NEAR(near[i], all_s[i], 5e-6) << kScalarNames[i];
+    // The near form fits the 300-term all-s form on [0.03, 0.2] to <= 8e-8 (fit residual,
+    // benchmarks/results/near_contact_fit.txt) and the 150-term all-s form is off by <= 5e-8
+    // at xi = 0.1: the jump is bounded by 1.3e-7 (measured 7.9e-8, XM12).
+    EXPECT_NEAR(near[i], all_s[i], 1.3e-7) << kScalarNames[i];
 }
 
 TEST(Exact, BadInputThrows) {

@@ -22,7 +22,7 @@ using Scalars = std::array<double, kNumScalars>;
 
 // Below this gap xi = s - 2 exact() uses the near-contact form (lubrication.hpp); chosen from
 // the measured error of both forms (docs/resistance.md, benchmarks/near_contact_fit.py).
-inline constexpr double kHandOverXi = 0.06;
+inline constexpr double kHandOverXi = 0.1;
 // From this s on exact() sums the plain far-field series of §2 (at s = 3 its truncation after
 // kMaxOrder = 150 terms is (2/3)^150 ~ 4e-27; the all-s closed forms lose digits to
 // cancellation as s grows).
