@@ -2,6 +2,8 @@
 // Jeffrey 1992 for G, H, M), specialised to equal spheres (lambda = 1).
 #include "squirmers/resistance/far_field_coefficients.hpp"
 
+#include <algorithm>
+
 
 
 namespace squirmers::resistance {
@@ -25,34 +27,46 @@ enum class Kind { kX, kXC, kY, kZ };
 template <class Real>
 class Tetra {
  public:
+  // A row of fixed (q, m): entries n = 1..m, and the range [lo, hi] of its non-zero entries
+  // (about two thirds of all entries vanish; skipping them halves the cost).
+  struct Row {
+    std::vector<Real> v;
+    int lo, hi;
+  };
   explicit Tetra(int bound) : bound_(bound), rows_(bound + 1) {
     for (int q = 0; q <= bound; ++q) {
       rows_[q].resize(bound - q + 1);
-      for (int m = 0; m + q <= bound; ++m) rows_[q][m].assign(m + 1, Real(0));
+      for (int m = 0; m + q <= bound; ++m) rows_[q][m] = Row{std::vector<Real>(m + 1, Real(0)), m + 1, 0};
     }
   }
-  // Row (q, m) as a pointer indexed by n (entries n = 1..m), or nullptr where it is empty.
-  const Real* row(int q, int m) const {
+  // Row (q, m), or nullptr where it is empty.
+  const Row* row(int q, int m) const {
     if (q < 0 || m < 1 || q + m > bound_) return nullptr;
-    return rows_[q][m].data();
+    return &rows_[q][m];
   }
   Real get(int n, int p, int q) const {
     if (n < 1 || p < 0 || q < 0 || n + p + q > bound_) return Real(0);
-    return rows_[q][n + p][n];
+    return rows_[q][n + p].v[n];
   }
-  void set(int n, int p, int q, Real v) { rows_[q][n + p][n] = v; }
+  void set(int n, int p, int q, Real v) {
+    Row& r = rows_[q][n + p];
+    r.v[n] = v;
+    if (v != Real(0)) r.lo = std::min(r.lo, n), r.hi = std::max(r.hi, n);
+  }
 
  private:
   int bound_;
-  std::vector<std::vector<std::vector<Real>>> rows_;
+  std::vector<std::vector<Row>> rows_;
 };
 
-// sum_{s=s0..s1} c[s] row[s]; zero when the row is empty.
+// sum_{s=s0..s1} c[s] row[s] over the row's non-zero range; zero when the row is empty.
 template <class Real>
-Real dot(const Real* c, const Real* row, int s0, int s1) {
+Real dot(const Real* c, const typename Tetra<Real>::Row* row, int s0, int s1) {
   Real sum = 0;
   if (row == nullptr) return sum;
-  for (int s = s0; s <= s1; ++s) sum += c[s] * row[s];
+  const int lo = std::max(s0, row->lo), hi = std::min(s1, row->hi);
+  const Real* v = row->v.data();
+  for (int s = lo; s <= hi; ++s) sum += c[s] * v[s];
   return sum;
 }
 
@@ -145,7 +159,7 @@ struct Recurrence {
           }
           // Rows (q', m) of P_{s,q-s,.}, Q_{s,q-s-1,.}, V_{s,q-s-2,.}: m = q, q-1, q-2.
           const int i = n * co.stride;
-          const Real* p_down = P.row(p - n - 1, q);
+          const auto* p_down = P.row(p - n - 1, q);
           Real sum_p = 0, sum_q = 0, sum_v = 0;
           if (kind != Kind::kXC) {
             sum_p = dot(&co.a1[i], P.row(p - n + 1, q), s0, q) + dot(&co.a2[i], p_down, s0, q) +
