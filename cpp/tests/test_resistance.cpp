@@ -88,10 +88,10 @@ TEST(FarFieldCoefficients, LongDoubleMatchesQuad) {
     long double scale = 0;
     for (int k = 0; k <= order; ++k) scale = std::max(scale, std::fabs((long double)q[f][k]));
     for (int k = 0; k <= order; ++k) {
-      // Measured worst case 9e-17 relative to the family's largest |a_k| (ZM, k ~ 58, where
-      // a_k passes near zero); 1e-16 is still 1/2 ulp of double, i.e. the double values are
-      // correctly rounded up to a last-bit tie.
-      EXPECT_LE(std::fabs((long double)(q[f][k] - (__float128)l[f][k])), 1e-16L * scale)
+      // Measured worst case 5e-19 of the family's largest |a_k| (orders <= 150): the
+      // long double rounding 5.4e-20 grows ~10x through the recurrence. 1e-17 leaves a
+      // factor 20 and is still 1/10 of a double ulp, so the doubles are correctly rounded.
+      EXPECT_LE(std::fabs((long double)(q[f][k] - (__float128)l[f][k])), 1e-17L * scale)
           << kFamilyNames[f] << " k=" << k;
     }
   }
