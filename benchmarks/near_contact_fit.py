@@ -66,11 +66,17 @@ def bispherical_xa(s: float) -> tuple[float, float]:
     mpmath.mp.dps = 30
     al = mpmath.acosh(F(s) / 2)
 
+    sh, sh2 = mpmath.sinh(al), mpmath.sinh(2 * al)
+
     def together(n):
-        return n * (n + 1) / ((2 * n - 1) * (2 * n + 3)) * (1 - (4 * mpmath.sinh((n + F(1) / 2) * al) ** 2 - (2 * n + 1) ** 2 * mpmath.sinh(al) ** 2) / (2 * mpmath.sinh((2 * n + 1) * al) + (2 * n + 1) * mpmath.sinh(2 * al)))
+        k2, e1 = (2 * n + 1) ** 2 * sh**2, mpmath.sinh((2 * n + 1) * al)
+        w = n * (n + 1) / ((2 * n - 1) * (2 * n + 3))
+        return w * (1 - (4 * mpmath.sinh((n + F(1) / 2) * al) ** 2 - k2) / (2 * e1 + (2 * n + 1) * sh2))
 
     def apart(n):
-        return n * (n + 1) / ((2 * n - 1) * (2 * n + 3)) * ((4 * mpmath.cosh((n + F(1) / 2) * al) ** 2 + (2 * n + 1) ** 2 * mpmath.sinh(al) ** 2) / (2 * mpmath.sinh((2 * n + 1) * al) - (2 * n + 1) * mpmath.sinh(2 * al)) - 1)
+        k2, e1 = (2 * n + 1) ** 2 * sh**2, mpmath.sinh((2 * n + 1) * al)
+        w = n * (n + 1) / ((2 * n - 1) * (2 * n + 3))
+        return w * ((4 * mpmath.cosh((n + F(1) / 2) * al) ** 2 + k2) / (2 * e1 - (2 * n + 1) * sh2) - 1)
 
     # terms decay like exp(-2 n alpha): 40/alpha of them reach 1e-30 (nsum's extrapolation
     # fails near contact, so sum directly)

@@ -25,30 +25,36 @@ def _family(kind: str, start_p: int, start_q: int):
 
     @functools.lru_cache(maxsize=None)
     def P(n, p, q):
-        if n < 1 or p < 0 or q < 0:
+        if n < 1 or p < 0 or q < 0 or kind == "XC":  # XC has no P (Q alone)
             return Fraction(0)
         if q == 0:
             return Fraction(int(p == 0 and n == start_p))
-        t = Fraction(0)
-        F = Fraction
+        F, t = Fraction, Fraction(0)
         for s in range(2 if kind == "Z" else 1, q + 1):
+            up, down = P(s, q - s, p - n + 1), P(s, q - s, p - n - 1)
+            v_up, q_up = V(s, q - s - 2, p - n + 1), Q(s, q - s - 1, p - n + 1)
             if kind == "X":
                 t += comb(n + s, n) * (
-                    F(n * (2 * n + 1) * (2 * n * s - n - s + 2), 2 * (n + 1) * (2 * s - 1) * (n + s)) * P(s, q - s, p - n + 1)
-                    - F(n * (2 * n - 1), 2 * (n + 1)) * P(s, q - s, p - n - 1)
-                    - F(n * (4 * n * n - 1), 2 * (n + 1) * (2 * s + 1)) * V(s, q - s - 2, p - n + 1))
+                    F(n * (2 * n + 1) * (2 * n * s - n - s + 2),
+                      2 * (n + 1) * (2 * s - 1) * (n + s)) * up
+                    - F(n * (2 * n - 1), 2 * (n + 1)) * down
+                    - F(n * (4 * n * n - 1), 2 * (n + 1) * (2 * s + 1)) * v_up)
             elif kind == "Y":
                 t += comb(n + s, n + 1) * (
-                    F(2 * n + 1, 2 * (n + 1)) * F(3 * (n + s) - (n * s + 1) * (2 * n * s - s - n + 2), s * (n + s) * (2 * s - 1)) * P(s, q - s, p - n + 1)
-                    + F(n * (2 * n - 1), 2 * (n + 1)) * P(s, q - s, p - n - 1)
-                    + F(n * (4 * n * n - 1), 2 * (n + 1) * (2 * s + 1)) * V(s, q - s - 2, p - n + 1)
-                    - F(2 * (4 * n * n - 1), 3 * (n + 1)) * Q(s, q - s - 1, p - n + 1))
+                    F(2 * n + 1, 2 * (n + 1))
+                    * F(3 * (n + s) - (n * s + 1) * (2 * n * s - s - n + 2),
+                        s * (n + s) * (2 * s - 1)) * up
+                    + F(n * (2 * n - 1), 2 * (n + 1)) * down
+                    + F(n * (4 * n * n - 1), 2 * (n + 1) * (2 * s + 1)) * v_up
+                    - F(2 * (4 * n * n - 1), 3 * (n + 1)) * q_up)
             elif kind == "Z":
                 t += comb(n + s, n + 2) * (
-                    -F(2 * (2 * n + 1) * (2 * n - 1), n + 1) * Q(s, q - s - 1, p - n + 1)
-                    + F(n * (2 * n + 1) * (2 * n - 1), 2 * (n + 1) * (2 * s + 1)) * V(s, q - s - 2, p - n + 1)
-                    + F(2 * n + 1, n + 1) * F(n * s * (n + s - 2 * n * s - 2) - 4 * (2 * n * s - 4 * s - 4 * n + 2), 2 * s * (n + s) * (2 * s - 1)) * P(s, q - s, p - n + 1)
-                    + F(n * (2 * n - 1), 2 * (n + 1)) * P(s, q - s, p - n - 1))
+                    -F(2 * (2 * n + 1) * (2 * n - 1), n + 1) * q_up
+                    + F(n * (2 * n + 1) * (2 * n - 1), 2 * (n + 1) * (2 * s + 1)) * v_up
+                    + F(2 * n + 1, n + 1)
+                    * F(n * s * (n + s - 2 * n * s - 2) - 4 * (2 * n * s - 4 * s - 4 * n + 2),
+                        2 * s * (n + s) * (2 * s - 1)) * up
+                    + F(n * (2 * n - 1), 2 * (n + 1)) * down)
         return t
 
     @functools.lru_cache(maxsize=None)
@@ -58,7 +64,8 @@ def _family(kind: str, start_p: int, start_q: int):
         if q == 0:
             return Fraction(int(p == 0 and n == start_p))
         s0, shift, sign = {"X": (1, 0, -1), "Y": (1, 1, 1), "Z": (2, 2, 1)}[kind]
-        t = sum((comb(n + s, n + shift) * P(s, q - s, p - n - 1) for s in range(s0, q + 1)), Fraction(0))
+        t = sum((comb(n + s, n + shift) * P(s, q - s, p - n - 1) for s in range(s0, q + 1)),
+                Fraction(0))
         return P(n, p, q) + sign * Fraction(2 * n, (n + 1) * (2 * n + 3)) * t
 
     @functools.lru_cache(maxsize=None)
@@ -69,12 +76,15 @@ def _family(kind: str, start_p: int, start_q: int):
             return Fraction(int(p == 0 and n == start_q))
         t = Fraction(0)
         for s in range(2 if kind == "Z" else 1, q + 1):
+            q_same, p_same = Q(s, q - s - 1, p - n), P(s, q - s, p - n)
             if kind == "XC":
-                t += comb(n + s, n) * Fraction(s, n + 1) * Q(s, q - s - 1, p - n)
+                t += comb(n + s, n) * Fraction(s, n + 1) * q_same
             elif kind == "Y":
-                t += comb(n + s, n + 1) * (Fraction(s, n + 1) * Q(s, q - s - 1, p - n) - Fraction(3, 2 * n * s * (n + 1)) * P(s, q - s, p - n))
+                t += comb(n + s, n + 1) * (
+                    Fraction(s, n + 1) * q_same - Fraction(3, 2 * n * s * (n + 1)) * p_same)
             elif kind == "Z":
-                t += comb(n + s, n + 2) * (Fraction(s, n + 1) * Q(s, q - s - 1, p - n) - Fraction(2, n * s * (n + 1)) * P(s, q - s, p - n))
+                t += comb(n + s, n + 2) * (
+                    Fraction(s, n + 1) * q_same - Fraction(2, n * s * (n + 1)) * p_same)
         return t
 
     return P, Q, V
@@ -97,7 +107,8 @@ def _exact_f(name: str) -> tuple[Fraction, ...]:
     kind, sp, sq, which, n0, pref = _SPEC[name]
     P, Q, _ = _family(kind, sp, sq)
     F = P if which == "P" else Q
-    return tuple(pref * 2**k * sum((F(n0, k - q, q) for q in range(k + 1)), Fraction(0)) for k in range(K_EXACT + 1))
+    return tuple(pref * 2**k * sum((F(n0, k - q, q) for q in range(k + 1)), Fraction(0))
+                 for k in range(K_EXACT + 1))
 
 
 CHECK = {  # §2, k = 0..8
@@ -172,11 +183,13 @@ def _bispherical_xa(s: float) -> tuple[float, float]:
     al = mpmath.acosh(mpmath.mpf(s) / 2)
     sh, sh2 = mpmath.sinh(al), mpmath.sinh(2 * al)
     plus = minus = mpmath.mpf(0)
-    for n in range(1, int(40 / float(al)) + 10):  # terms ~ exp(-2 n a): 40/a of them reach 1e-30
+    # terms ~ exp(-2 n a): 40/a of them reach 1e-30
+    for n in range(1, int(40 / float(al)) + 10):
         w = mpmath.mpf(n * (n + 1)) / ((2 * n - 1) * (2 * n + 3))
         e1, e2 = mpmath.sinh((2 * n + 1) * al), (2 * n + 1) * sh2
-        plus += w * (1 - (4 * mpmath.sinh((n + 0.5) * al) ** 2 - (2 * n + 1) ** 2 * sh**2) / (2 * e1 + e2))
-        minus += w * ((4 * mpmath.cosh((n + 0.5) * al) ** 2 + (2 * n + 1) ** 2 * sh**2) / (2 * e1 - e2) - 1)
+        k2 = (2 * n + 1) ** 2 * sh**2
+        plus += w * (1 - (4 * mpmath.sinh((n + 0.5) * al) ** 2 - k2) / (2 * e1 + e2))
+        minus += w * ((4 * mpmath.cosh((n + 0.5) * al) ** 2 + k2) / (2 * e1 - e2) - 1)
     plus, minus = 4 * sh * plus / 3, 4 * sh * minus / 3
     return float((plus + minus) / 2), float((plus - minus) / 2)
 
@@ -210,7 +223,8 @@ def test_continuous_at_hand_over():
 def test_fast_matches_exact():
     s = 2 + np.geomspace(1e-8, 1e4, 3001)
     fast, ref = resistance.scalars(s), resistance.scalars(s, exact=True)
-    worst = max(float(np.max(np.abs(fast[n] - ref[n]) / np.maximum(1, np.abs(ref[n])))) for n in NAMES)
+    worst = max(float(np.max(np.abs(fast[n] - ref[n]) / np.maximum(1, np.abs(ref[n]))))
+                for n in NAMES)
     # measured 4e-15 (benchmarks/results/resistance_eval.txt), bound with room for rounding
     assert worst <= 1e-12
     big = np.array([1e4 + 1, 1e6, 1e8, 1e12])
@@ -317,7 +331,8 @@ def test_pair_matrix_isolated_limit():
     R = resistance.pair_matrix_22(np.array([0.0, 0.0, 1e12]))
     # far apart: each sphere alone, 6pi I, 8pi I, (20pi/3) I on the diagonal; the couplings
     # decay like 1/s: 6pi * 1.5e-12
-    expect = np.diag([6 * np.pi] * 3 + [8 * np.pi] * 3 + [6 * np.pi] * 3 + [8 * np.pi] * 3 + [20 * np.pi / 3] * 10)
+    one = [6 * np.pi] * 3 + [8 * np.pi] * 3
+    expect = np.diag(one + one + [20 * np.pi / 3] * 10)
     np.testing.assert_allclose(R, expect, rtol=0, atol=1e-10)
 
 
@@ -343,7 +358,8 @@ def test_pair_force_of_approaching_spheres():
     S1 = resistance.pair_matrix_22(r, exact=True)[12:17] @ e
     S1_tensor = sum(c * bp for c, bp in zip(S1, b))
     # X^M alone acts on axisymmetric strain along d: S = (20pi/3)(XM11 + XM12) E
-    np.testing.assert_allclose(S1_tensor, 20 * np.pi / 3 * float(f["XM11"] + f["XM12"]) * E, atol=1e-13)
+    expect = 20 * np.pi / 3 * float(f["XM11"] + f["XM12"]) * E
+    np.testing.assert_allclose(S1_tensor, expect, atol=1e-13)
 
 
 def _basis():

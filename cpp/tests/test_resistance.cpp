@@ -304,3 +304,20 @@ TEST(PairMatrix, BadInputThrows) {
   EXPECT_THROW(pair_matrix_12(core::Vec3(0, 0, 0), f), std::invalid_argument);
   EXPECT_THROW(pair_matrix_22(core::Vec3(std::nan(""), 0, 3), f), std::invalid_argument);
 }
+
+// core/tensor.hpp: the basis is orthonormal, symmetric and traceless, and to_vec5/from_vec5
+// are inverse on symmetric traceless tensors with S:E = s.e.
+TEST(Tensor, OrthonormalBasis) {
+  const auto& b = core::vec5_basis();
+  for (int p = 0; p < 5; ++p) {
+    EXPECT_NEAR(b[p].trace(), 0, 1e-16);
+    EXPECT_EQ(b[p], b[p].transpose());
+    for (int q = 0; q < 5; ++q) EXPECT_NEAR((b[p].array() * b[q].array()).sum(), p == q ? 1 : 0, 1e-15);
+  }
+  core::Mat3 E;
+  E << 0.3, -1.2, 0.5, -1.2, 0.7, 2.0, 0.5, 2.0, -1.0;  // symmetric, trace 0
+  core::Mat3 S;
+  S << -0.4, 0.1, 0.9, 0.1, 1.5, -0.3, 0.9, -0.3, -1.1;
+  EXPECT_LE((core::from_vec5(core::to_vec5(E)) - E).cwiseAbs().maxCoeff(), 1e-15);
+  EXPECT_NEAR(core::to_vec5(S).dot(core::to_vec5(E)), (S.array() * E.array()).sum(), 1e-14);
+}

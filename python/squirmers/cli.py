@@ -21,7 +21,8 @@ def _selfcheck(args: argparse.Namespace) -> int:
             good = err <= (1e-6 * abs(ref) if abs(ref) >= 1e-3 else 1e-9)
             ok &= good
             rel = err / abs(ref)
-            print(f"  {name}  {got: .10g}  ref {ref: .7g}  rel.err {rel:.1e}  {'ok' if good else 'FAIL'}")
+            verdict = "ok" if good else "FAIL"
+            print(f"  {name}  {got: .10g}  ref {ref: .7g}  rel.err {rel:.1e}  {verdict}")
     print("selfcheck passed" if ok else "selfcheck FAILED")
     return 0 if ok else 1
 
@@ -29,8 +30,10 @@ def _selfcheck(args: argparse.Namespace) -> int:
 def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(prog="squirmers", description=__doc__)
     sub = parser.add_subparsers(dest="command", required=True)
-    p = sub.add_parser("selfcheck", help="two-sphere resistance functions vs Jeffrey & Onishi (1984)")
-    p.add_argument("--exact", action="store_true", help="use the reference instead of the fast evaluator")
+    p = sub.add_parser("selfcheck",
+                       help="two-sphere resistance functions vs Jeffrey & Onishi (1984)")
+    p.add_argument("--exact", action="store_true",
+                   help="use the reference instead of the fast evaluator")
     p.set_defaults(func=_selfcheck)
     args = parser.parse_args(argv)
     return args.func(args)
