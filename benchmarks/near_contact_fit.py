@@ -9,7 +9,8 @@
    are fitted to it by least squares (a, b, d: the lubrication coefficients of resistance.md).
 3. The hand-over error curve: max over the 22 scalars of |near - allS_300| and of
    |allS_150 - allS_300| against xi; the hand-over is where the larger of the two is smallest.
-4. XA11 +- XA12 against Stimson & Jeffery (1926) and Brenner (1961) / Maude (1961).
+4. XA11 +- XA12 against Stimson & Jeffery (1926) and Brenner (1961) / Maude (1961), and
+   XC11 +- XC12 against Jeffery (1915); for these four c0 is pinned to the exact contact value.
 The model (6 free constants) and window were chosen among 5-7 constants on windows within
 [0.015, 0.25] by the fit residual and by the XA constants against step 4 (docs/resistance.md).
 
@@ -60,7 +61,7 @@ SPEC_C0 = {
 NAMES = list(res.SCALAR_NAMES)
 
 
-def bispherical_xa(s: float) -> tuple[float, float]:
+def bispherical_xa(s, as_mpf: bool = False):
     """XA11, XA12 from the exact solutions: Stimson & Jeffery (spheres moving together,
     XA11 + XA12) and Brenner / Maude (approaching, XA11 - XA12); a = 1, s = 2 cosh(alpha)."""
     mpmath.mp.dps = 30
@@ -83,7 +84,20 @@ def bispherical_xa(s: float) -> tuple[float, float]:
     n_max = int(40 / float(al)) + 10
     p = F(4) / 3 * mpmath.sinh(al) * mpmath.fsum(together(F(n)) for n in range(1, n_max))
     m = F(4) / 3 * mpmath.sinh(al) * mpmath.fsum(apart(F(n)) for n in range(1, n_max))
-    return float((p + m) / 2), float((p - m) / 2)
+    x11, x12 = (p + m) / 2, (p - m) / 2
+    return (x11, x12) if as_mpf else (float(x11), float(x12))
+
+
+def bispherical_xc(s: float) -> tuple[float, float]:
+    """XC11, XC12 from the exact solutions for rotation about the line of centres (Jeffery
+    1915): counter-rotating spheres = a sphere rotating next to a wall (mid-plane at rest),
+    XC11 - XC12 = sinh^3(a) sum_n csch^3(n a); co-rotating = next to a free surface,
+    XC11 + XC12 = sinh^3(a) sum_n (-1)^(n+1) csch^3(n a). Contact: zeta(3), (3/4) zeta(3)."""
+    al = np.arccosh(s / 2)
+    n = np.arange(1, int(60 / al) + 10)
+    t = (np.sinh(al) / np.sinh(n * al)) ** 3
+    minus, plus = t.sum(), (t * (-1.0) ** (n + 1)).sum()
+    return (plus + minus) / 2, (plus - minus) / 2
 
 
 def design(xi: np.ndarray) -> np.ndarray:
@@ -110,15 +124,42 @@ def main() -> None:
     f_ref = ref.all_s(2 + xi_fit)
     L = -np.log(xi_fit)
     M = design(xi_fit)
+    # Unpinned fit of all six constants.
     coef = {}
-    say(f"\nfit on xi in [{FIT_LO}, {FIT_HI}] ({len(xi_fit)} points), model c0 + c1 xi + e2 xi^2 L + c2 xi^2 + e3 xi^3 L + c3 xi^3")
-    say(f"{'name':5} {'c0 (fitted)':>16} {'c0 (spec §3)':>16} {'diff':>9} {'max resid':>9}")
     for i, name in enumerate(NAMES):
         a, b, d = LUB[name]
         y = f_ref[:, i] - (a / xi_fit + b * L + d * xi_fit * L)
-        c = np.linalg.lstsq(M, y, rcond=None)[0]
-        coef[name] = c
-        say(f"{name:5} {c[0]:16.10f} {SPEC_C0[name]:16.10f} {c[0] - SPEC_C0[name]:9.1e} {np.max(np.abs(M @ c - y)):9.1e}")
+        coef[name] = np.linalg.lstsq(M, y, rcond=None)[0]
+    # Where an exact solution exists, c0 is pinned to it: XC11, XC12 -> 7 zeta(3)/8,
+    # -zeta(3)/8 (resistance.md §3, exact); XA11, XA12 from the bispherical solutions at
+    # xi0 = 1e-6 minus the (unpinned) c1 xi0 + ... terms (their error ~1e-4 * xi0).
+    mpmath.mp.dps = 30  # before forming s = 2 + xi0: at 53 bits xi0 is off by 1e-10 relative
+    z3 = float(mpmath.zeta(3))
+    pinned = {"XC11": 7 * z3 / 8, "XC12": -z3 / 8}
+    xi0 = mpmath.mpf("1e-6")
+    x11, x12 = bispherical_xa(2 + xi0, as_mpf=True)
+    L0 = -mpmath.log(xi0)
+    for name, value in (("XA11", x11), ("XA12", x12)):
+        a, b, d = LUB[name]
+        g = value - (a / xi0 + b * L0 + d * xi0 * L0)
+        pinned[name] = float(g) - float(design(np.array([float(xi0)]))[0, 1:] @ coef[name][1:])
+    say(f"\nfit on xi in [{FIT_LO}, {FIT_HI}] ({len(xi_fit)} points), model c0 + c1 xi"
+        " + e2 xi^2 L + c2 xi^2 + e3 xi^3 L + c3 xi^3; c0 pinned (*) for XA, XC")
+    say(f"{'name':5} {'c0 (used)':>17} {'c0 (spec §3)':>16} {'diff':>9} {'max resid':>9}"
+        f" {'unpinned c0 - pinned':>21}")
+    for i, name in enumerate(NAMES):
+        a, b, d = LUB[name]
+        y = f_ref[:, i] - (a / xi_fit + b * L + d * xi_fit * L)
+        free = coef[name][0]
+        if name in pinned:
+            rest = np.linalg.lstsq(M[:, 1:], y - pinned[name], rcond=None)[0]
+            coef[name] = np.concatenate([[pinned[name]], rest])
+        c = coef[name]
+        resid = np.max(np.abs(M @ c - y))
+        mark = "*" if name in pinned else " "
+        extra = f" {free - c[0]:21.1e}" if name in pinned else ""
+        say(f"{name:5} {c[0]:16.10f}{mark} {SPEC_C0[name]:16.10f} {c[0] - SPEC_C0[name]:9.1e}"
+            f" {resid:9.1e}{extra}")
 
     def near(xi: np.ndarray) -> np.ndarray:
         xi = np.asarray(xi, dtype=float)
@@ -150,6 +191,14 @@ def main() -> None:
         f = near(np.array([x]))[0] if x < res.HAND_OVER_XI else run.all_s(np.array([2 + x]))[0]
         spec = (LUB["XA11"][0] / x + LUB["XA11"][1] * -np.log(x) + SPEC_C0["XA11"] + LUB["XA11"][2] * x * -np.log(x))
         say(f"  xi={x:8.1e}  XA11 {f[0] - x11: .2e}  XA12 {f[1] - x12: .2e}   (spec §3 form XA11: {spec - x11: .2e})")
+
+    say("\nXC11, XC12: exact (Jeffery 1915) minus the near form (xi < hand-over) / all-s K=150")
+    for x in (1e-6, 1e-4, 1e-3, 1e-2, 0.03, 0.06, 0.099, 0.101, 0.2):
+        x11, x12 = bispherical_xc(2 + x)
+        x = (2 + x) - 2
+        f = near(np.array([x]))[0] if x < res.HAND_OVER_XI else run.all_s(np.array([2 + x]))[0]
+        i11, i12 = NAMES.index("XC11"), NAMES.index("XC12")
+        say(f"  xi={x:8.1e}  XC11 {f[i11] - x11: .2e}  XC12 {f[i12] - x12: .2e}")
 
     (ROOT / "benchmarks/results/near_contact_fit.txt").write_text("\n".join(out) + "\n")
     if args.write:

@@ -198,12 +198,33 @@ def _bispherical_xa(s: float) -> tuple[float, float]:
 def test_xa_against_bispherical_solution(xi):
     x11, x12 = _bispherical_xa(2 + xi)
     f = resistance.scalars(2 + xi, exact=True)
-    # Near form (xi < 0.1): its constants are matched to a 300-term series whose own error
-    # for XA is ~1e-7 (benchmarks/results/near_contact_fit.txt: 6e-8 / 1.2e-7 at 1e-4);
-    # all-s with 150 terms: 1.5e-7 at xi = 0.06, 7e-9 at 0.1. Bound 2.5e-7 absolute, which
-    # at xi = 1e-4 (XA ~ 2500) is 1e-10 relative. The spec's §3 constants fail this by 6e-5.
-    assert abs(float(f["XA11"]) - x11) <= 2.5e-7
-    assert abs(float(f["XA12"]) - x12) <= 2.5e-7
+    # Near form (xi < 0.1): c0 is pinned to the bispherical limit and the other constants
+    # fitted to a 300-term series: measured <= 9e-9 (benchmarks/results/near_contact_fit.txt);
+    # all-s with 150 terms just above the hand-over: 7e-9. Bound 3e-8 absolute. The spec's
+    # §3 constants fail this by 6e-5.
+    assert abs(float(f["XA11"]) - x11) <= 3e-8
+    assert abs(float(f["XA12"]) - x12) <= 3e-8
+
+
+def _rotation_xc(s: float) -> tuple[float, float]:
+    """Jeffery (1915), rotation about the line of centres: counter-rotating equal spheres =
+    a sphere spinning next to a wall, XC11 - XC12 = sinh^3 a sum_n csch^3(n a); co-rotating =
+    next to a free surface, the same sum with signs (-1)^(n+1)."""
+    al = np.arccosh(s / 2)
+    n = np.arange(1, int(60 / al) + 10)  # terms ~ exp(-3 n a)
+    t = (np.sinh(al) / np.sinh(n * al)) ** 3
+    minus, plus = t.sum(), (t * (-1.0) ** (n + 1)).sum()
+    return (plus + minus) / 2, (plus - minus) / 2
+
+
+@pytest.mark.parametrize("xi", [1e-8, 1e-6, 1e-4, 1e-3, 1e-2, 0.05, 0.099, 0.101, 0.5, 2.0, 10.0])
+def test_xc_against_exact_rotation_solution(xi):
+    x11, x12 = _rotation_xc(2 + xi)
+    f = resistance.scalars(2 + xi, exact=True)
+    # measured <= 2e-8 (near_contact_fit.txt; c0 pinned to 7 zeta(3)/8, -zeta(3)/8); the
+    # double sum itself is good to ~1e-15. Bound 3e-8.
+    assert abs(float(f["XC11"]) - x11) <= 3e-8
+    assert abs(float(f["XC12"]) - x12) <= 3e-8
 
 
 # ---------------------------------------------------------------------------------------
@@ -371,3 +392,26 @@ def _basis():
     b[3][0, 2] = b[3][2, 0] = r2
     b[4][1, 2] = b[4][2, 1] = r2
     return b
+
+
+# ---------------------------------------------------------------------------------------
+# Table resolution: the error falls under refinement; bad resolutions are refused.
+
+
+def test_table_converges_under_refinement():
+    s = 2 + np.geomspace(1e-8, 1e4, 2001)
+    ref = _res.exact(s)
+    errors = []
+    for r in [(2, 4, 6), (4, 8, 8), (8, 16, 10)]:
+        fast = _res.Table(_res.TableResolution(*r))(s)
+        errors.append(float(np.max(np.abs(fast - ref) / np.maximum(1, np.abs(ref)))))
+    # measured 8e-7, 9e-11, 3e-15 (benchmarks/results/resistance_eval.txt): each step of
+    # doubling the pieces and adding 2 degrees gains > 1e3; require > 100
+    assert errors[0] > 100 * errors[1] > 1e4 * errors[2]
+    assert errors[2] <= 1e-12
+
+
+@pytest.mark.parametrize("bad", [(0, 16, 10), (8, 0, 10), (8, 16, 0), (8, 16, 13)])
+def test_bad_table_resolution_raises(bad):
+    with pytest.raises(ValueError, match="TableResolution"):
+        _res.Table(_res.TableResolution(*bad))
