@@ -10,6 +10,7 @@
 
 #include "squirmers/resistance/far_field_coefficients.hpp"
 #include "squirmers/resistance/lubrication.hpp"
+#include "squirmers/resistance/pair_matrix.hpp"
 #include "squirmers/resistance/scalars.hpp"
 
 using namespace squirmers::resistance;
@@ -104,5 +105,21 @@ int main() {
                 r.degree, e.mixed, e.rel, kScalarNames[e.at_i], e.at_s, build, ns_log, ns_near,
                 is_default ? "  <- default" : "");
   }
+
+  // The tensors of one pair from given scalars (what the engine does after the lookup).
+  const Scalars f = default_table()(2.3);
+  std::vector<squirmers::core::Vec3> dirs;
+  for (int k = 0; k < 1000; ++k)
+    dirs.push_back(2.3 * squirmers::core::Vec3(u01(rng) - 0.5, u01(rng) - 0.5, u01(rng) - 0.5).normalized());
+  std::vector<double> tb;
+  double sink = 0;
+  for (int r = 0; r < repeats; ++r) {
+    const auto t1 = Clock::now();
+    for (const auto& d : dirs) sink += pair_blocks(d, f).M[0][1](0, 0);
+    tb.push_back(std::chrono::duration<double, std::nano>(Clock::now() - t1).count() / dirs.size());
+  }
+  std::sort(tb.begin(), tb.end());
+  std::printf("\npair_blocks (all A, B, C, G, H, M blocks of a pair from the scalars): %.0f ns (median of %d)%s\n",
+              tb[tb.size() / 2], repeats, sink == 42.0 ? " " : "");
   return 0;
 }

@@ -33,9 +33,10 @@ inline const std::array<Mat3, 5>& vec5_basis() {
 // Components e_p = b_p : m. For a symmetric traceless m, from_vec5(to_vec5(m)) == m; for any
 // other m this is the projection onto the symmetric traceless part.
 inline Vec5 to_vec5(const Mat3& m) {
+  const double r2 = 0.70710678118654752440, r6 = 0.40824829046386301637;  // 1/sqrt2, 1/sqrt6
   Vec5 v;
-  const auto& b = vec5_basis();
-  for (int p = 0; p < 5; ++p) v(p) = (b[p].array() * m.array()).sum();
+  v << r2 * (m(0, 0) - m(1, 1)), r6 * (2 * m(2, 2) - m(0, 0) - m(1, 1)), r2 * (m(0, 1) + m(1, 0)),
+      r2 * (m(0, 2) + m(2, 0)), r2 * (m(1, 2) + m(2, 1));
   return v;
 }
 

@@ -65,10 +65,18 @@ PairBlocks pair_blocks(const Vec3& r, const Scalars& f) {
   const Scal other{f[XA12], f[YA12], f[YB12], f[XC12], f[YC12], f[XG12],
                    f[YG12], f[YH12], f[XM12], f[YM12], f[ZM12]};
   PairBlocks b;
-  for (int a = 0; a < 2; ++a)
-    for (int c = 0; c < 2; ++c)  // sphere 2 (a = 1) sees the pair along -d
-      fill(a == 0 ? d : Vec3(-d), a == c ? self : other, b.A[a][c], b.B[a][c], b.C[a][c],
-           b.G[a][c], b.H[a][c], b.M[a][c]);
+  fill(d, self, b.A[0][0], b.B[0][0], b.C[0][0], b.G[0][0], b.H[0][0], b.M[0][0]);
+  fill(d, other, b.A[0][1], b.B[0][1], b.C[0][1], b.G[0][1], b.H[0][1], b.M[0][1]);
+  // Sphere 2 sees the pair along -d: B (one d) and G (odd in d) change sign, A, C, H, M
+  // (even in d) do not.
+  for (int c = 0; c < 2; ++c) {
+    b.A[1][1 - c] = b.A[0][c];
+    b.B[1][1 - c] = -b.B[0][c];
+    b.C[1][1 - c] = b.C[0][c];
+    b.G[1][1 - c] = -b.G[0][c];
+    b.H[1][1 - c] = b.H[0][c];
+    b.M[1][1 - c] = b.M[0][c];
+  }
   return b;
 }
 
