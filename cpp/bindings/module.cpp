@@ -7,6 +7,7 @@
 
 namespace py = pybind11;
 
+void bind_resistance(py::module_& m);
 void bind_box(py::module_& m);
 void bind_dynamics(py::module_& m);
 
@@ -14,6 +15,7 @@ PYBIND11_MODULE(_core, m) {
   m.doc() = "squirmers C++ core (see ARCHITECTURE.md)";
   py::register_exception<squirmers::core::SimulationError>(m, "SimulationError",
                                                            PyExc_RuntimeError);
+  bind_resistance(m);
   bind_box(m);
   bind_dynamics(m);
 }
