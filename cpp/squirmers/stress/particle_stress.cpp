@@ -1,0 +1,155 @@
+#include "squirmers/stress/particle_stress.hpp"
+
+#include <Eigen/SparseCholesky>
+#include <cmath>
+#include <limits>
+#include <utility>
+
+#include "squirmers/assembly/gravity.hpp"
+#include "squirmers/assembly/repulsion.hpp"
+#include "squirmers/assembly/resistance_assembly.hpp"
+
+namespace squirmers::stress {
+
+using assembly::Mat5;
+using assembly::RowMatX5;
+using assembly::Vec5;
+using core::Mat3;
+using core::Vec3;
+
+StressEvaluator::StressEvaluator(box::Domain domain, assembly::Terms terms,
+                                 assembly::ResistanceFunctions resistance,
+                                 std::shared_ptr<const assembly::SquirmingModel> squirming)
+    : domain_(std::move(domain)),
+      terms_(terms),
+      resistance_(std::move(resistance)),
+      squirming_(std::move(squirming)) {
+  terms_.validate();
+  if (!squirming_) throw std::invalid_argument("squirming model must not be null");
+}
+
+namespace {
+
+// (N, 5) stresslet 5-vectors → (N, 9) tensors.
+RowMatX9 tensors(const RowMatX5& s) {
+  RowMatX9 out(s.rows(), 9);
+  for (Eigen::Index i = 0; i < s.rows(); ++i)
+    out.row(i) = to_row9(assembly::from_vec5(s.row(i).transpose()));
+  return out;
+}
+
+// U* solutions X (6N × 3) of R·X = B, one factorisation.
+Eigen::MatrixXd solve_columns(int n, const box::PairList& pairs,
+                              const std::vector<assembly::ResistanceScalars>& f, bool dense,
+                              const Eigen::MatrixXd& b) {
+  if (dense) {
+    Eigen::MatrixXd r;
+    assembly::assemble_R_dense(n, pairs, f, r);
+    Eigen::LLT<Eigen::Ref<Eigen::MatrixXd>> llt(r);
+    if (llt.info() != Eigen::Success)
+      throw core::SimulationError("resistance matrix R is not positive definite (dense Cholesky)");
+    return llt.solve(b);
+  }
+  const Eigen::SparseMatrix<double> r = assembly::assemble_R_sparse(n, pairs, f);
+  Eigen::SimplicialLLT<Eigen::SparseMatrix<double>, Eigen::Lower> llt(r);
+  if (llt.info() != Eigen::Success)
+    throw core::SimulationError("resistance matrix R is not positive definite (sparse Cholesky)");
+  return llt.solve(b);
+}
+
+}  // namespace
+
+ParticleStress StressEvaluator::evaluate(box::ConstRefX3 x, box::ConstRefX3 e,
+                                         double delta) const {
+  const int n = static_cast<int>(x.rows());
+  if (e.rows() != n)
+    throw std::invalid_argument(core::concat("orientations must have shape (", n, ", 3), got (",
+                                             e.rows(), ", 3)"));
+  // Pairs as the engine's ForceBalance::solve lists them: the hydrodynamic list, and for the
+  // repulsion a separate list when the cutoff is shorter than its range.
+  const box::PairList pairs = box::find_pairs(domain_, x, delta, terms_.cutoff);
+  const std::vector<assembly::ResistanceScalars> f = assembly::evaluate_scalars(pairs, resistance_);
+  const bool repel = terms_.alpha1 > 0.0;
+  const double range = assembly::repulsion_range(terms_.alpha2);
+  box::PairList near_list;
+  if (repel && terms_.cutoff < range)
+    near_list = box::find_pairs(domain_, x, delta,
+                                domain_.periodic() ? std::min(range, 0.5 * domain_.side()) : range);
+  const box::PairList& near = terms_.cutoff < range ? near_list : pairs;
+
+  ParticleStress out;
+  out.min_gap = std::numeric_limits<double>::infinity();
+  for (const auto& p : pairs) out.min_gap = std::min(out.min_gap, p.r - 2.0);
+
+  // Right-hand sides (6N × 3): [Φ:E∞ + F_rep | F_sq | F_tor]; S_sq alongside F_sq.
+  Eigen::MatrixXd b = Eigen::MatrixXd::Zero(6 * n, 3);
+  RowMatX5 s_sq = RowMatX5::Zero(n, 5);
+  const Vec5 e_inf = [&] {
+    Mat3 m = Mat3::Zero();
+    m(0, 1) = m(1, 0) = 0.5 * terms_.shear_rate;
+    return assembly::to_vec5(m);
+  }();
+  if (terms_.shear_rate != 0.0) b.col(0) = assembly::assemble_phi_E(n, pairs, f, e_inf);
+  if (repel) assembly::add_repulsion(near, terms_.alpha1, terms_.alpha2, b.col(0));
+  if (terms_.B1 != 0.0 || terms_.B2 != 0.0)
+    squirming_->add(e, pairs, terms_.B1, terms_.B2, b.col(1), &s_sq);
+  if (terms_.torque != 0.0) assembly::add_gravity_torque(terms_.torque, terms_.g_hat, e, b.col(2));
+  if (!b.allFinite()) throw core::SimulationError("non-finite force or torque in the right-hand side");
+
+  const bool dense = std::isinf(terms_.cutoff) || terms_.solver == assembly::SolverKind::Dense;
+  const Eigen::MatrixXd u = b.isZero(0.0) ? Eigen::MatrixXd::Zero(6 * n, 3)
+                                          : solve_columns(n, pairs, f, dense, b);
+  if (!u.allFinite()) throw core::SimulationError("non-finite velocity from the solve");
+  out.U.resize(n, 3);
+  out.W.resize(n, 3);
+  for (int k = 0; k < n; ++k) {
+    out.U.row(k) = u.block<3, 3>(6 * k, 0).rowwise().sum().transpose();
+    out.W.row(k) = u.block<3, 3>(6 * k + 3, 0).rowwise().sum().transpose();
+  }
+
+  // Stresslet pieces as 5-vectors: R_SE:E∞ and −R_SU·U*_part, pair by pair (resistance.md §4;
+  // the isolated sphere has R_SE = (20/3)π I and R_SU = 0).
+  RowMatX5 s_e = RowMatX5::Zero(n, 5);
+  std::array<RowMatX5, 3> s_u;
+  for (auto& s : s_u) s.setZero(n, 5);
+  for (int k = 0; k < n; ++k) s_e.row(k) = (20.0 / 3.0 * M_PI * e_inf).transpose();
+  for (size_t k = 0; k < pairs.size(); ++k) {
+    const auto& p = pairs[k];
+    const assembly::PairStresslet blk = assembly::pair_stresslet(f[k], p.rij / p.r);
+    s_e.row(p.i) += ((blk.se_self + blk.se_cross) * e_inf).transpose();
+    s_e.row(p.j) += ((blk.se_self + blk.se_cross) * e_inf).transpose();
+    for (int c = 0; c < 3; ++c) {
+      const auto ui = u.block<6, 1>(6 * p.i, c), uj = u.block<6, 1>(6 * p.j, c);
+      s_u[c].row(p.i) -= (blk.su_ii * ui + blk.su_ij * uj).transpose();
+      s_u[c].row(p.j) -= (blk.su_ji * ui + blk.su_jj * uj).transpose();
+    }
+  }
+  out.strain = tensors(s_e);
+  out.drag_shear = tensors(s_u[0]);
+  out.drag_squirm = tensors(s_u[1]);
+  out.drag_torque = tensors(s_u[2]);
+  out.squirm = tensors(s_sq);
+
+  // S'_ab = (1/2) ε_abk T_k (see the header for the sign).
+  out.torque = RowMatX9::Zero(n, 9);
+  for (int k = 0; k < n; ++k) {
+    const Vec3 t = b.block<3, 1>(6 * k + 3, 2);
+    Mat3 m;
+    m << 0.0, t.z(), -t.y(), -t.z(), 0.0, t.x(), t.y(), -t.x(), 0.0;
+    out.torque.row(k) = to_row9(0.5 * m);
+  }
+
+  // J (2.9): the pair's −r_ij F_ij = −|F| r d d (r_ij = −rij, F_ij = −|F| d), half to each.
+  out.elastic = RowMatX9::Zero(n, 9);
+  if (repel)
+    for (const auto& p : near) {
+      if (p.r >= range) continue;
+      const double fmag = assembly::repulsion_magnitude(terms_.alpha1, terms_.alpha2, p.r - 2.0);
+      const Mat3 half = (-0.5 * fmag / p.r) * (p.rij * p.rij.transpose());
+      out.elastic.row(p.i) += to_row9(half);
+      out.elastic.row(p.j) += to_row9(half);
+    }
+  return out;
+}
+
+}  // namespace squirmers::stress

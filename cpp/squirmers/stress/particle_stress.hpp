@@ -1,0 +1,95 @@
+// The particle stress of model.md §7 (paper 2.7–2.9), per particle, and its split into the
+// shearing, squirming and bottom-heaviness contributions the paper plots (figures 15, 27, 28):
+//
+//   H_i = S_i + S'_i + J_i,
+//   S_i  = (R_SE:E∞ − R_SU·U* + S_sq)_i                      stresslet (1.3), by linearity
+//   S'_i = +(1/2) ε·T_i, i.e. S'_ab = (1/2) ε_abk T_k      antisymmetric, gravity torque T_i
+//   Σ_i J_i = −Σ_pairs r_ij F_ij, r_ij = x_i − x_j         elastic (2.9); half to each of i, j
+//
+// U* is split by linearity with one factorisation of R and three right-hand sides:
+//   R·U*_sh = Φ:E∞ + F_rep,  R·U*_sq = F_sq,  R·U*_tor = F_tor,
+// and
+//   shearing         = R_SE:E∞ − R_SU·U*_sh + J,
+//   squirming        = S_sq − R_SU·U*_sq,
+//   bottom-heaviness = S' − R_SU·U*_tor,
+// which add up to H exactly.
+//
+// Sign of S' (a correction of model.md §7 and of the paper's printed 2.8): with T the
+// *external* (gravity) torque on the particle and the stress convention of η_xy =
+// 1 + (3/4π)H_xy c (traction t_a = σ_ab n_b, u∞ = (γ̇y, 0, 0)), the antisymmetric stress is
+// +(1/2)ε·T. Proof by energy: a sphere held non-rotating in shear needs T = 8πμa³(γ̇/2)ẑ and
+// dissipates 8πμa³(γ̇/2)² = 2πμa³γ̇² more than a free one; that extra power is Σ_xy γ̇ per
+// particle, so H_xy rises by 2π, which is Brenner's (3/2)cμγ̇ (paper 4.3). −(1/2)ε·T would
+// lower it by 2π. (The paper's (2.8) holds with T the hydrodynamic torque, T_hyd = −T.)
+//
+// Units a = μ = 1: stresses in μa³γ̇ (μa³B1 in still fluid), per particle.
+#pragma once
+
+#include <memory>
+
+#include "squirmers/assembly/force_balance.hpp"
+
+namespace squirmers::stress {
+
+// (N, 9): row i is particle i's 3×3 tensor, row-major (entry (a, b) at 3a + b).
+using RowMatX9 = Eigen::Matrix<double, Eigen::Dynamic, 9, Eigen::RowMajor>;
+
+// The seven pieces of H, each (N, 9). The three contributions are sums of them.
+struct ParticleStress {
+  RowMatX9 strain;        // R_SE:E∞ (rigid spheres held in the strain)
+  RowMatX9 drag_shear;    // −R_SU·U*_sh
+  RowMatX9 elastic;       // J
+  RowMatX9 squirm;        // S_sq (squirmers held fixed)
+  RowMatX9 drag_squirm;   // −R_SU·U*_sq
+  RowMatX9 torque;        // S' = (1/2)ε·T
+  RowMatX9 drag_torque;   // −R_SU·U*_tor
+  core::RowMatX3 U, W;    // U*, Ω* (N, 3): the sums of the three parts
+  double min_gap = 0.0;   // smallest surface gap of the listed pairs (∞ if none)
+
+  RowMatX9 shearing() const { return strain + drag_shear + elastic; }
+  RowMatX9 squirming() const { return squirm + drag_squirm; }
+  RowMatX9 bottom_heaviness() const { return torque + drag_torque; }
+  RowMatX9 stresslet() const { return strain + drag_shear + squirm + drag_squirm + drag_torque; }
+  RowMatX9 total() const { return shearing() + squirming() + bottom_heaviness(); }
+};
+
+// Evaluates ParticleStress for configurations of one scene's physics (the same domain,
+// terms, resistance functions and squirming model as the engine's ForceBalance).
+class StressEvaluator {
+ public:
+  StressEvaluator(box::Domain domain, assembly::Terms terms,
+                  assembly::ResistanceFunctions resistance,
+                  std::shared_ptr<const assembly::SquirmingModel> squirming);
+
+  // Positions x (N, 3, unwrapped allowed), unit orientations e (N, 3), image offset delta.
+  // Throws assembly::OverlapError if two spheres touch and core::SimulationError if R is
+  // not positive definite. R is factorised densely without a cutoff and by sparse Cholesky
+  // with one (an iterative scene solver is replaced by the sparse direct one: the stress
+  // wants the exact solution).
+  ParticleStress evaluate(box::ConstRefX3 x, box::ConstRefX3 e, double delta) const;
+
+  const box::Domain& domain() const { return domain_; }
+  const assembly::Terms& terms() const { return terms_; }
+
+ private:
+  box::Domain domain_;
+  assembly::Terms terms_;
+  assembly::ResistanceFunctions resistance_;
+  std::shared_ptr<const assembly::SquirmingModel> squirming_;
+};
+
+// Row-major 9-vector ↔ 3×3.
+inline Eigen::Matrix<double, 1, 9> to_row9(const core::Mat3& m) {
+  Eigen::Matrix<double, 1, 9> r;
+  for (int a = 0; a < 3; ++a)
+    for (int b = 0; b < 3; ++b) r[3 * a + b] = m(a, b);
+  return r;
+}
+inline core::Mat3 from_row9(const Eigen::Ref<const Eigen::Matrix<double, 1, 9>>& r) {
+  core::Mat3 m;
+  for (int a = 0; a < 3; ++a)
+    for (int b = 0; b < 3; ++b) m(a, b) = r[3 * a + b];
+  return m;
+}
+
+}  // namespace squirmers::stress

@@ -1,0 +1,81 @@
+#include "squirmers/stress/rheometer.hpp"
+
+#include <utility>
+
+#include "squirmers/assembly/default_resistance.hpp"
+#include "squirmers/core/errors.hpp"
+
+namespace squirmers::stress {
+
+Eigen::Matrix<double, kNumPieces, 9, Eigen::RowMajor> average_pieces(const ParticleStress& s) {
+  Eigen::Matrix<double, kNumPieces, 9, Eigen::RowMajor> m;
+  const RowMatX9* p[kNumPieces] = {&s.strain, &s.drag_shear, &s.elastic, &s.squirm,
+                                   &s.drag_squirm, &s.torque, &s.drag_torque};
+  for (int k = 0; k < kNumPieces; ++k) m.row(k) = p[k]->colwise().mean();
+  return m;
+}
+
+StressEvaluator make_evaluator(const dynamics::Scene& scene,
+                               assembly::ResistanceFunctions resistance,
+                               std::shared_ptr<const assembly::SquirmingModel> squirming) {
+  scene.validate();
+  return StressEvaluator(scene.make_domain(), scene.terms(), std::move(resistance),
+                         std::move(squirming));
+}
+
+StressEvaluator make_evaluator(const dynamics::Scene& scene) {
+  return make_evaluator(scene, assembly::default_resistance(),
+                        std::make_shared<assembly::SolitarySquirming>());
+}
+
+Rheometer::Rheometer(dynamics::Scene scene)
+    : Rheometer(std::move(scene), assembly::default_resistance(),
+                std::make_shared<assembly::SolitarySquirming>()) {}
+
+Rheometer::Rheometer(dynamics::Scene scene, assembly::ResistanceFunctions resistance,
+                     std::shared_ptr<const assembly::SquirmingModel> squirming)
+    : sim_(scene, resistance, squirming),
+      eval_(make_evaluator(scene, resistance, squirming)) {}
+
+ParticleStress Rheometer::evaluate_now() const {
+  const dynamics::State s = sim_.state();
+  return eval_.evaluate(s.x, s.e, s.offset);
+}
+
+RheologyRecord Rheometer::run(double t_end, long sample_every, long state_every) {
+  core::require_finite("t_end", t_end);
+  if (sample_every < 1)
+    throw std::invalid_argument(core::concat("sample_every must be >= 1, got ", sample_every));
+  if (state_every < 0)
+    throw std::invalid_argument(core::concat("state_every must be >= 0, got ", state_every));
+  const double interval = sample_every * sim_.scene().dt;
+  RheologyRecord rec;
+  long count = 0;
+  auto sample = [&] {
+    const dynamics::State s = sim_.state();
+    const ParticleStress p = eval_.evaluate(s.x, s.e, s.offset);
+    const auto avg = average_pieces(p);
+    rec.t.push_back(s.t);
+    rec.pieces.insert(rec.pieces.end(), avg.data(), avg.data() + avg.size());
+    const Eigen::RowVector3d u = p.U.colwise().mean(), w = p.W.colwise().mean();
+    rec.U.insert(rec.U.end(), u.data(), u.data() + 3);
+    rec.W.insert(rec.W.end(), w.data(), w.data() + 3);
+    rec.min_gap.push_back(p.min_gap);
+    if (state_every > 0 && count % state_every == 0) {
+      rec.state_t.push_back(s.t);
+      rec.x.push_back(s.x);
+      rec.e.push_back(s.e);
+    }
+    ++count;
+  };
+  sample();
+  // Whole sampling intervals; the fixed-step integrator takes whole steps (its slack of
+  // 1e-6·dt absorbs the round-off of t + interval).
+  while (sim_.state().t + interval <= t_end + 1e-6 * sim_.scene().dt) {
+    sim_.advance(sim_.state().t + interval, sample_every + 1);
+    sample();
+  }
+  return rec;
+}
+
+}  // namespace squirmers::stress

@@ -1,0 +1,204 @@
+"""Particle stress (model.md §7; paper 2.7-2.9) of a configuration, and runs with the stress
+sampled along the way.
+
+H_i = S_i + S'_i + J_i per particle, with the stresslet S_i = (R_SE:E_inf - R_SU.U* + S_sq)_i,
+the antisymmetric torque part S'_ab = +(1/2) eps_abk T_k (T the gravity torque; the sign is
+fixed by Brenner's (4.3), see docs/stress.md) and the elastic part J (2.9), half of each
+pair's -r_ij F_ij to each sphere. U* is split by linearity into the parts driven by
+Phi:E_inf + F_rep, by F_sq and by F_tor, giving the paper's three contributions
+
+    shearing         = strain + drag_shear + elastic
+    squirming        = squirm + drag_squirm
+    bottom_heaviness = torque + drag_torque
+
+which add up to the total H. Tensors are (N, 3, 3) (or (M, 3, 3) averages) in mu a^3 gamma-dot
+(mu a^3 B1 in still fluid), index order [a, b] = H_ab as in eta_xy = 1 + (3/4pi) H_xy c.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import json
+
+import numpy as np
+
+from . import _core
+from .scene import Scene
+
+PIECES = tuple(_core.stress.PIECES)
+CONTRIBUTIONS = {
+    "shearing": ("strain", "drag_shear", "elastic"),
+    "squirming": ("squirm", "drag_squirm"),
+    "bottom_heaviness": ("torque", "drag_torque"),
+}
+
+
+@dataclasses.dataclass(frozen=True)
+class ParticleStress:
+    """The seven pieces of H for every particle, each (N, 3, 3); U*, Omega* (N, 3); the
+    smallest surface gap of the configuration."""
+
+    strain: np.ndarray
+    drag_shear: np.ndarray
+    elastic: np.ndarray
+    squirm: np.ndarray
+    drag_squirm: np.ndarray
+    torque: np.ndarray
+    drag_torque: np.ndarray
+    U: np.ndarray
+    W: np.ndarray
+    min_gap: float
+
+    def contribution(self, name: str) -> np.ndarray:
+        """'shearing', 'squirming' or 'bottom_heaviness' (N, 3, 3)."""
+        return sum(getattr(self, p) for p in CONTRIBUTIONS[name])
+
+    @property
+    def stresslet(self) -> np.ndarray:
+        """S = R_SE:E_inf - R_SU.U* + S_sq (N, 3, 3), symmetric."""
+        return self.strain + self.drag_shear + self.squirm + self.drag_squirm + self.drag_torque
+
+    @property
+    def total(self) -> np.ndarray:
+        """H = S + S' + J (N, 3, 3)."""
+        return self.stresslet + self.torque + self.elastic
+
+    def mean(self) -> np.ndarray:
+        """Particle average of H (3, 3)."""
+        return self.total.mean(axis=0)
+
+
+def _from_dict(d: dict) -> ParticleStress:
+    pieces = {p: np.asarray(d[p]).reshape(-1, 3, 3) for p in PIECES}
+    return ParticleStress(**pieces, U=d["U"], W=d["W"], min_gap=float(d["min_gap"]))
+
+
+class StressEvaluator:
+    """Evaluates the particle stress of configurations under one scene's physics (the
+    engine's domain, background flow, squirming, gravity and repulsion; no time stepping)."""
+
+    def __init__(self, scene: Scene):
+        self._scene = scene
+        self._cpp_obj = _core.stress.StressEvaluator(scene.to_core())
+
+    @property
+    def scene(self) -> Scene:
+        return self._scene
+
+    def offset(self, t: float) -> float:
+        """Lees-Edwards image offset delta(t) = (shear rate L t) mod L of the scene's box."""
+        if self._scene.domain != "periodic" or not np.isfinite(self._scene.Sq):
+            return 0.0
+        side = self._scene.side
+        return float(np.mod(side * t, side))
+
+    def __call__(self, positions, orientations, t: float = 0.0) -> ParticleStress:
+        """ParticleStress of positions (N, 3), unit orientations (N, 3) at time t (which sets
+        the Lees-Edwards offset). Raises RuntimeError (squirmers.SimulationError) for
+        touching spheres."""
+        x = np.ascontiguousarray(positions, dtype=np.float64)
+        e = np.ascontiguousarray(orientations, dtype=np.float64)
+        for name, a in (("positions", x), ("orientations", e)):
+            if a.ndim != 2 or a.shape[1] != 3:
+                raise ValueError(f"{name} must have shape (N, 3), got {a.shape}")
+        if x.shape != e.shape:
+            raise ValueError(f"positions {x.shape} and orientations {e.shape} differ in shape")
+        if not np.all(np.isfinite(e)) or np.any(np.linalg.norm(e, axis=1) == 0):
+            raise ValueError("orientations must be finite and non-zero")
+        e = np.ascontiguousarray(e / np.linalg.norm(e, axis=1, keepdims=True))
+        return _from_dict(self._cpp_obj.evaluate(x, e, self.offset(t)))
+
+
+def particle_stress(scene: Scene, positions, orientations, t: float = 0.0) -> ParticleStress:
+    """ParticleStress of one configuration (see StressEvaluator)."""
+    return StressEvaluator(scene)(positions, orientations, t)
+
+
+@dataclasses.dataclass(frozen=True)
+class RheologyRecord:
+    """Samples of a run: t (M,); pieces (M, 7, 3, 3), the particle averages of PIECES in
+    that order; U, W (M, 3) particle averages of U*, Omega*; min_gap (M,) at each sample;
+    kept states state_t (K,), positions (K, N, 3) unwrapped, orientations (K, N, 3); the
+    scene."""
+
+    scene: Scene
+    t: np.ndarray
+    pieces: np.ndarray
+    U: np.ndarray
+    W: np.ndarray
+    min_gap: np.ndarray
+    state_t: np.ndarray
+    positions: np.ndarray
+    orientations: np.ndarray
+
+    def piece(self, name: str) -> np.ndarray:
+        """(M, 3, 3) series of one piece."""
+        return self.pieces[:, PIECES.index(name)]
+
+    def contribution(self, name: str) -> np.ndarray:
+        """(M, 3, 3) series of 'shearing', 'squirming' or 'bottom_heaviness'."""
+        return sum(self.piece(p) for p in CONTRIBUTIONS[name])
+
+    @property
+    def total(self) -> np.ndarray:
+        """(M, 3, 3) series of the particle-averaged H."""
+        return self.pieces.sum(axis=1)
+
+    def save(self, path) -> None:
+        """numpy .npz with every array and the scene (JSON, without explicit arrays)."""
+        scene = {k: v for k, v in dataclasses.asdict(self.scene).items()
+                 if k not in ("positions", "orientations")}
+        arrays = {f.name: getattr(self, f.name) for f in dataclasses.fields(self)
+                  if f.name != "scene"}
+        np.savez_compressed(path, scene=np.array(json.dumps(scene)), **arrays)
+
+    @classmethod
+    def load(cls, path) -> RheologyRecord:
+        """The record written by ``save``."""
+        with np.load(path) as f:
+            scene = json.loads(str(f["scene"]))
+            scene["gravity"] = tuple(scene["gravity"])
+            return cls(Scene(**scene), *(f[k] for k in ("t", "pieces", "U", "W", "min_gap",
+                                                         "state_t", "positions",
+                                                         "orientations")))
+
+
+class Rheometer:
+    """A Simulation of ``scene`` with the stress sampled during the run."""
+
+    def __init__(self, scene: Scene):
+        self._scene = scene
+        self._cpp_obj = _core.stress.Rheometer(scene.to_core())
+
+    @property
+    def scene(self) -> Scene:
+        return self._scene
+
+    def run(self, t_end: float, sample_every: int = 10, state_every: int = 0) -> RheologyRecord:
+        """Advance to ``t_end``: sample the current state and then every ``sample_every``
+        steps (interval sample_every * dt); keep the full state of every ``state_every``-th
+        sample (0: none). Raises squirmers.SimulationError if a step fails."""
+        d = self._cpp_obj.run(float(t_end), int(sample_every), int(state_every))
+        return RheologyRecord(self._scene, d["t"], d["pieces"], d["U"], d["W"], d["min_gap"],
+                              d["state_t"], d["positions"], d["orientations"])
+
+    def stress(self) -> ParticleStress:
+        """ParticleStress of the current state."""
+        return _from_dict(self._cpp_obj.evaluate_now())
+
+    @property
+    def state(self):
+        """(positions, orientations, t, step, offset) of the current state."""
+        return self._cpp_obj.state()
+
+    @property
+    def min_gap_seen(self) -> float:
+        return self._cpp_obj.min_gap_seen
+
+    @property
+    def evaluations(self) -> int:
+        return self._cpp_obj.evaluations
+
+
+__all__ = ["CONTRIBUTIONS", "PIECES", "ParticleStress", "Rheometer", "RheologyRecord",
+           "StressEvaluator", "particle_stress"]
