@@ -5,6 +5,8 @@
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
+#include <string>
+
 #include "squirmers/stress/rheometer.hpp"
 
 namespace py = pybind11;
@@ -41,8 +43,14 @@ void bind_stress(py::module_& m) {
                                     kPieceNames[6]);
 
   py::class_<StressEvaluator>(s, "StressEvaluator")
-      .def(py::init([](const dynamics::Scene& scene) { return make_evaluator(scene); }),
-           py::arg("scene"))
+      .def(py::init([](const dynamics::Scene& scene, const std::string& factorisation) {
+             if (factorisation != "cholesky" && factorisation != "lu")
+               throw std::invalid_argument("factorisation must be 'cholesky' or 'lu', got '" +
+                                           factorisation + "'");
+             return make_evaluator(scene, factorisation == "lu" ? Factorisation::LU
+                                                                : Factorisation::Cholesky);
+           }),
+           py::arg("scene"), py::arg("factorisation") = "cholesky")
       .def(
           "evaluate",
           [](const StressEvaluator& ev, box::ConstRefX3 x, box::ConstRefX3 e, double delta) {

@@ -75,11 +75,15 @@ def _from_dict(d: dict) -> ParticleStress:
 
 class StressEvaluator:
     """Evaluates the particle stress of configurations under one scene's physics (the
-    engine's domain, background flow, squirming, gravity and repulsion; no time stepping)."""
+    engine's domain, background flow, squirming, gravity and repulsion; no time stepping).
 
-    def __init__(self, scene: Scene):
+    ``factorisation``: 'cholesky' (the engine's; R must be positive definite) or 'lu'
+    (any non-singular R: the pairwise-additive R of many spheres without a cutoff is
+    indefinite in its three collective-translation modes, docs/stress.md)."""
+
+    def __init__(self, scene: Scene, factorisation: str = "cholesky"):
         self._scene = scene
-        self._cpp_obj = _core.stress.StressEvaluator(scene.to_core())
+        self._cpp_obj = _core.stress.StressEvaluator(scene.to_core(), factorisation)
 
     @property
     def scene(self) -> Scene:
@@ -109,9 +113,33 @@ class StressEvaluator:
         return _from_dict(self._cpp_obj.evaluate(x, e, self.offset(t)))
 
 
-def particle_stress(scene: Scene, positions, orientations, t: float = 0.0) -> ParticleStress:
+def particle_stress(scene: Scene, positions, orientations, t: float = 0.0,
+                    factorisation: str = "cholesky") -> ParticleStress:
     """ParticleStress of one configuration (see StressEvaluator)."""
-    return StressEvaluator(scene)(positions, orientations, t)
+    return StressEvaluator(scene, factorisation)(positions, orientations, t)
+
+
+def static_rheology(scene: Scene, positions=None, orientations=None, t: float = 0.0,
+                    factorisation: str = "cholesky") -> dict:
+    """Instantaneous rheology of one configuration, without time stepping: the particle
+    average of H (3, 3) as "H", of its three contributions ("shearing", "squirming",
+    "bottom_heaviness"), and eta_xy, eta_yx, phi1, phi2, H_sym, H_anti
+    (``squirmers.analysis.rheology``). Without positions, the scene's own initial state
+    (lattice, random or explicit) is used."""
+    from .analysis import rheology
+
+    if positions is None:
+        if orientations is not None:
+            raise ValueError("orientations given without positions")
+        x, e, t, _, _ = _core.stress.Rheometer(scene.to_core()).state()
+    else:
+        x, e = positions, orientations
+    p = StressEvaluator(scene, factorisation)(x, e, t)
+    out = {"H": p.mean(), "min_gap": p.min_gap}
+    for name in CONTRIBUTIONS:
+        out[name] = p.contribution(name).mean(axis=0)
+    out.update({k: float(v) for k, v in rheology(out["H"], scene.c).items()})
+    return out
 
 
 @dataclasses.dataclass(frozen=True)
@@ -201,4 +229,4 @@ class Rheometer:
 
 
 __all__ = ["CONTRIBUTIONS", "PIECES", "ParticleStress", "Rheometer", "RheologyRecord",
-           "StressEvaluator", "particle_stress"]
+           "StressEvaluator", "particle_stress", "static_rheology"]

@@ -19,11 +19,13 @@ using core::Vec3;
 
 StressEvaluator::StressEvaluator(box::Domain domain, assembly::Terms terms,
                                  assembly::ResistanceFunctions resistance,
-                                 std::shared_ptr<const assembly::SquirmingModel> squirming)
+                                 std::shared_ptr<const assembly::SquirmingModel> squirming,
+                                 Factorisation factorisation)
     : domain_(std::move(domain)),
       terms_(terms),
       resistance_(std::move(resistance)),
-      squirming_(std::move(squirming)) {
+      squirming_(std::move(squirming)),
+      factorisation_(factorisation) {
   terms_.validate();
   if (!squirming_) throw std::invalid_argument("squirming model must not be null");
 }
@@ -41,7 +43,16 @@ RowMatX9 tensors(const RowMatX5& s) {
 // U* solutions X (6N × 3) of R·X = B, one factorisation.
 Eigen::MatrixXd solve_columns(int n, const box::PairList& pairs,
                               const std::vector<assembly::ResistanceScalars>& f, bool dense,
-                              const Eigen::MatrixXd& b) {
+                              Factorisation how, const Eigen::MatrixXd& b) {
+  if (how == Factorisation::LU) {
+    Eigen::MatrixXd r;
+    assembly::assemble_R_dense(n, pairs, f, r);
+    const Eigen::PartialPivLU<Eigen::MatrixXd> lu(r);
+    const double det_scale = lu.matrixLU().diagonal().cwiseAbs().minCoeff();
+    if (!(det_scale > 1e-12 * r.diagonal().cwiseAbs().maxCoeff()))
+      throw core::SimulationError("resistance matrix R is singular (LU)");
+    return lu.solve(b);
+  }
   if (dense) {
     Eigen::MatrixXd r;
     assembly::assemble_R_dense(n, pairs, f, r);
@@ -98,7 +109,7 @@ ParticleStress StressEvaluator::evaluate(box::ConstRefX3 x, box::ConstRefX3 e,
 
   const bool dense = std::isinf(terms_.cutoff) || terms_.solver == assembly::SolverKind::Dense;
   const Eigen::MatrixXd u = b.isZero(0.0) ? Eigen::MatrixXd::Zero(6 * n, 3)
-                                          : solve_columns(n, pairs, f, dense, b);
+                                          : solve_columns(n, pairs, f, dense, factorisation_, b);
   if (!u.allFinite()) throw core::SimulationError("non-finite velocity from the solve");
   out.U.resize(n, 3);
   out.W.resize(n, 3);

@@ -53,19 +53,27 @@ struct ParticleStress {
   RowMatX9 total() const { return shearing() + squirming() + bottom_heaviness(); }
 };
 
+// How R·U* = b is solved. Cholesky: what the engine does (R must be positive definite).
+// LU (partial pivoting, dense): any non-singular R. The pairwise-additive R of many spheres
+// without a cutoff is indefinite in its three collective-translation modes (docs/stress.md,
+// benchmarks/r_definiteness.cpp); the static studies use LU to evaluate the spec's R as it
+// is, and say so.
+enum class Factorisation { Cholesky, LU };
+
 // Evaluates ParticleStress for configurations of one scene's physics (the same domain,
 // terms, resistance functions and squirming model as the engine's ForceBalance).
 class StressEvaluator {
  public:
   StressEvaluator(box::Domain domain, assembly::Terms terms,
                   assembly::ResistanceFunctions resistance,
-                  std::shared_ptr<const assembly::SquirmingModel> squirming);
+                  std::shared_ptr<const assembly::SquirmingModel> squirming,
+                  Factorisation factorisation = Factorisation::Cholesky);
 
   // Positions x (N, 3, unwrapped allowed), unit orientations e (N, 3), image offset delta.
   // Throws assembly::OverlapError if two spheres touch and core::SimulationError if R is
-  // not positive definite. R is factorised densely without a cutoff and by sparse Cholesky
-  // with one (an iterative scene solver is replaced by the sparse direct one: the stress
-  // wants the exact solution).
+  // not positive definite (Cholesky) or singular (LU). Cholesky is dense without a cutoff
+  // and sparse with one (an iterative scene solver is replaced by the sparse direct one:
+  // the stress wants the exact solution); LU is dense.
   ParticleStress evaluate(box::ConstRefX3 x, box::ConstRefX3 e, double delta) const;
 
   const box::Domain& domain() const { return domain_; }
@@ -76,6 +84,7 @@ class StressEvaluator {
   assembly::Terms terms_;
   assembly::ResistanceFunctions resistance_;
   std::shared_ptr<const assembly::SquirmingModel> squirming_;
+  Factorisation factorisation_;
 };
 
 // Row-major 9-vector ↔ 3×3.

@@ -2,8 +2,8 @@
 
 #include <utility>
 
-#include "squirmers/assembly/default_resistance.hpp"
 #include "squirmers/core/errors.hpp"
+#include "squirmers/resistance/scalars.hpp"
 
 namespace squirmers::stress {
 
@@ -15,21 +15,27 @@ Eigen::Matrix<double, kNumPieces, 9, Eigen::RowMajor> average_pieces(const Parti
   return m;
 }
 
-StressEvaluator make_evaluator(const dynamics::Scene& scene,
-                               assembly::ResistanceFunctions resistance,
-                               std::shared_ptr<const assembly::SquirmingModel> squirming) {
-  scene.validate();
-  return StressEvaluator(scene.make_domain(), scene.terms(), std::move(resistance),
-                         std::move(squirming));
+assembly::ResistanceFunctions table_functions() {
+  const resistance::Table* t = &resistance::default_table();
+  return [t](double s) -> assembly::ResistanceScalars { return (*t)(s); };
 }
 
-StressEvaluator make_evaluator(const dynamics::Scene& scene) {
-  return make_evaluator(scene, assembly::default_resistance(),
-                        std::make_shared<assembly::SolitarySquirming>());
+StressEvaluator make_evaluator(const dynamics::Scene& scene,
+                               assembly::ResistanceFunctions resistance,
+                               std::shared_ptr<const assembly::SquirmingModel> squirming,
+                               Factorisation factorisation) {
+  scene.validate();
+  return StressEvaluator(scene.make_domain(), scene.terms(), std::move(resistance),
+                         std::move(squirming), factorisation);
+}
+
+StressEvaluator make_evaluator(const dynamics::Scene& scene, Factorisation factorisation) {
+  return make_evaluator(scene, table_functions(), std::make_shared<assembly::SolitarySquirming>(),
+                        factorisation);
 }
 
 Rheometer::Rheometer(dynamics::Scene scene)
-    : Rheometer(std::move(scene), assembly::default_resistance(),
+    : Rheometer(std::move(scene), table_functions(),
                 std::make_shared<assembly::SolitarySquirming>()) {}
 
 Rheometer::Rheometer(dynamics::Scene scene, assembly::ResistanceFunctions resistance,

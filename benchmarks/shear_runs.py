@@ -1,0 +1,115 @@
+"""Paper §3 numbers: 64 spheres in shear at c = 0.1, J_sh = 1e-2, alpha2 = 1000, t = 0...100,
+H averaged over t = 20...100 (validation.md: H_xy = 12.8 inert, 12.5 squirmers Sq = 1,
+beta = 5), over several seeds.
+
+    python benchmarks/shear_runs.py benchmarks/scenes/inert_c0.1.json --seeds 1 2 3 4 \
+        --out benchmarks/results/shear_inert.txt [--t-end 100 --dt 1e-3 --cutoff 3]
+
+Writes a table (per seed and the seed average, with block-average and seed errors), p(r)
+and p'(theta) of the seeds together, and keeps each run's samples as .npz next to the table
+(not committed: ~5 MB each). Squirmers use the engine's solitary squirming model (no pair
+squirming interactions: the squirmer pair database is a later issue).
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+
+import pathlib
+import platform
+import subprocess
+import time
+
+import numpy as np
+
+import squirmers
+from squirmers import analysis
+from squirmers.stress import Rheometer, RheologyRecord
+
+
+def machine() -> str:
+    try:
+        out = subprocess.run(["lscpu"], capture_output=True, text=True).stdout
+        model = next(line.split(":", 1)[1].strip() for line in out.splitlines()
+                     if line.startswith("Model name"))
+    except (OSError, StopIteration):
+        model = platform.processor()
+    return f"{platform.machine()}, {model}"
+
+
+def run_one(scene: squirmers.Scene, t_end: float, sample_every: int, state_every: int):
+    t0 = time.time()
+    rec = Rheometer(scene).run(t_end, sample_every, state_every)
+    return rec, time.time() - t0
+
+
+def main() -> None:
+    ap = argparse.ArgumentParser()
+    ap.add_argument("scene")
+    ap.add_argument("--seeds", type=int, nargs="+", default=[1, 2, 3, 4])
+    ap.add_argument("--t-end", type=float, default=100.0)
+    ap.add_argument("--t-from", type=float, default=20.0)
+    ap.add_argument("--dt", type=float)
+    ap.add_argument("--cutoff", type=float)
+    ap.add_argument("--sample-every", type=int, default=10)
+    ap.add_argument("--state-every", type=int, default=10)
+    ap.add_argument("--out", required=True)
+    args = ap.parse_args()
+
+    base = json.loads(pathlib.Path(args.scene).read_text())
+    if args.dt is not None:
+        base["dt"] = args.dt
+    if args.cutoff is not None:
+        base["cutoff"] = args.cutoff
+    out = pathlib.Path(args.out)
+    out.parent.mkdir(parents=True, exist_ok=True)
+    lines = [f"# {' '.join(['python benchmarks/shear_runs.py', args.scene] + [f'--seeds {s}' for s in args.seeds])}",
+             f"# machine: {machine()}; scene: {json.dumps(base)}",
+             f"# t = 0...{args.t_end}, averages over t >= {args.t_from}, sample every "
+             f"{args.sample_every} steps, errors: block averages (8 blocks) per seed, "
+             "standard error over seeds for the mean",
+             "# squirming model: solitary (no pair squirming interactions; database not yet "
+             "available)" if base.get("Sq", 0) else "# inert spheres: complete physics of "
+             "the engine"]
+    tables, recs = [], []
+    for seed in args.seeds:
+        scene = squirmers.Scene.from_dict({**base, "seed": seed})
+        rec, wall = run_one(scene, args.t_end, args.sample_every, args.state_every)
+        rec.save(out.with_suffix(f".seed{seed}.npz"))
+        tab = analysis.summarize(rec, args.t_from)
+        tables.append(tab)
+        recs.append(rec)
+        lines.append(f"\n## seed {seed}: wall {wall:.1f} s ({wall / args.t_end:.3f} s per unit "
+                     f"time), min gap over run {np.min(rec.min_gap):.3g}")
+        lines.append(analysis.format_table(tab))
+        out.write_text("\n".join(lines) + "\n")
+    keys = list(tables[0])
+    lines.append(f"\n## mean over {len(tables)} seeds (error: standard error over seeds)")
+    for k in keys:
+        vals = np.array([t[k][0] for t in tables])
+        m, e = analysis.seed_average(vals) if len(vals) > 1 else (vals[0], 0.0)
+        lines.append(f"{k:<24}  {m: .6g}  +- {e:.2g}")
+    # Distributions over all seeds (t >= t_from).
+    edges = analysis.gap_bins()
+    counts = sum(analysis.record_pair_distribution(r, args.t_from, edges)[2] for r in recs)
+
+    k_states = sum(int((r.state_t >= args.t_from - 1e-9).sum()) for r in recs)
+    n = base["n"]
+    side = squirmers.Scene.from_dict(base).side
+    vol = analysis.minimum_image_shell_volume(edges[:-1] + 2, edges[1:] + 2, side)
+    p = counts / (k_states * 0.5 * n * (n - 1) * vol / side**3)
+    lines.append("\n## p(r) against the surface gap (all seeds, t >= t_from)\n# gap_lo gap_hi p count")
+    for a, b, pv, cv in zip(edges[:-1], edges[1:], p, counts):
+        lines.append(f"{a:.3e} {b:.3e} {pv:.4g} {int(cv)}")
+    for axis in range(3):
+        e_all = np.concatenate([r.orientations[r.state_t >= args.t_from - 1e-9] for r in recs])
+        th, pp = analysis.orientation_distribution(e_all, axis, bins=12)
+        lines.append(f"\n## p'(theta_{'xyz'[axis]}) (12 bins on [0, pi])\n" +
+                     " ".join(f"{v:.3f}" for v in pp))
+    out.write_text("\n".join(lines) + "\n")
+
+
+
+if __name__ == "__main__":
+    main()
