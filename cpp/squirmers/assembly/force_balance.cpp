@@ -1,5 +1,6 @@
 #include "squirmers/assembly/force_balance.hpp"
 
+#include <Eigen/SparseLU>
 #include <chrono>
 #include <limits>
 #include <cmath>
@@ -112,10 +113,18 @@ void ForceBalance::solve_dense(int n, const std::vector<ResistanceScalars>& f) {
   assemble_R_dense(n, pairs_, f, dense_);
   timings_.assembly += seconds_since(t0);
   t0 = std::chrono::steady_clock::now();
+  dense_copy_ = dense_;
   Eigen::LLT<Eigen::Ref<Eigen::MatrixXd>> llt(dense_);  // factorises in place
-  if (llt.info() != Eigen::Success)
-    throw core::SimulationError("resistance matrix R is not positive definite (dense Cholesky)");
-  sol_ = llt.solve(rhs_);
+  if (llt.info() == Eigen::Success) {
+    sol_ = llt.solve(rhs_);
+  } else {
+    // Not positive definite: LU with partial pivoting of the saved copy, and one step of
+    // iterative refinement (R can be ill-conditioned near contact and indefinite).
+    ++timings_.indefinite;
+    const Eigen::PartialPivLU<Eigen::MatrixXd> lu(dense_copy_);
+    sol_ = lu.solve(rhs_);
+    sol_ += lu.solve(rhs_ - dense_copy_ * sol_);
+  }
   timings_.solve += seconds_since(t0);
 }
 
@@ -132,9 +141,17 @@ void ForceBalance::solve_sparse(int n, const std::vector<ResistanceScalars>& f) 
     pattern_ = std::move(pattern);
   }
   sparse_.factorize(r);
-  if (sparse_.info() != Eigen::Success)
-    throw core::SimulationError("resistance matrix R is not positive definite (sparse Cholesky)");
-  sol_ = sparse_.solve(rhs_);
+  if (sparse_.info() == Eigen::Success) {
+    sol_ = sparse_.solve(rhs_);
+  } else {
+    // Not positive definite: sparse LU of the full symmetric matrix.
+    ++timings_.indefinite;
+    const Eigen::SparseMatrix<double> full = r.selfadjointView<Eigen::Lower>();
+    Eigen::SparseLU<Eigen::SparseMatrix<double>, Eigen::COLAMDOrdering<int>> lu(full);
+    if (lu.info() != Eigen::Success)
+      throw core::SimulationError("resistance matrix R is singular (sparse LU failed)");
+    sol_ = lu.solve(rhs_);
+  }
   timings_.solve += seconds_since(t0);
 }
 
