@@ -113,19 +113,32 @@ void ForceBalance::solve_dense(int n, const std::vector<ResistanceScalars>& f) {
   assemble_R_dense(n, pairs_, f, dense_);
   timings_.assembly += seconds_since(t0);
   t0 = std::chrono::steady_clock::now();
-  dense_copy_ = dense_;
-  Eigen::LLT<Eigen::Ref<Eigen::MatrixXd>> llt(dense_);  // factorises in place
-  if (llt.info() == Eigen::Success) {
-    sol_ = llt.solve(rhs_);
-  } else {
-    // Not positive definite: LU with partial pivoting of the saved copy, and one step of
-    // iterative refinement (R can be ill-conditioned near contact and indefinite).
+  bool done = false;
+  if (try_cholesky()) {
+    dense_copy_ = dense_;
+    Eigen::LLT<Eigen::Ref<Eigen::MatrixXd>> llt(dense_copy_);  // factorises in place
+    if (llt.info() == Eigen::Success) {
+      sol_ = llt.solve(rhs_);
+      lu_streak_ = -1;
+      done = true;
+    } else {
+      lu_streak_ = 0;
+    }
+  }
+  if (!done) {
+    // Not positive definite: LU with partial pivoting, and one step of iterative
+    // refinement (R can be ill-conditioned near contact and indefinite).
     ++timings_.indefinite;
-    const Eigen::PartialPivLU<Eigen::MatrixXd> lu(dense_copy_);
+    const Eigen::PartialPivLU<Eigen::MatrixXd> lu(dense_);
     sol_ = lu.solve(rhs_);
-    sol_ += lu.solve(rhs_ - dense_copy_ * sol_);
+    sol_ += lu.solve(rhs_ - dense_ * sol_);
   }
   timings_.solve += seconds_since(t0);
+}
+
+bool ForceBalance::try_cholesky() {
+  if (lu_streak_ < 0) return true;
+  return ++lu_streak_ % kCholeskyRetry == 0;
 }
 
 void ForceBalance::solve_sparse(int n, const std::vector<ResistanceScalars>& f) {
@@ -140,10 +153,18 @@ void ForceBalance::solve_sparse(int n, const std::vector<ResistanceScalars>& f) 
     sparse_.analyzePattern(r);
     pattern_ = std::move(pattern);
   }
-  sparse_.factorize(r);
-  if (sparse_.info() == Eigen::Success) {
-    sol_ = sparse_.solve(rhs_);
-  } else {
+  bool done = false;
+  if (try_cholesky()) {
+    sparse_.factorize(r);
+    if (sparse_.info() == Eigen::Success) {
+      sol_ = sparse_.solve(rhs_);
+      lu_streak_ = -1;
+      done = true;
+    } else {
+      lu_streak_ = 0;
+    }
+  }
+  if (!done) {
     // Not positive definite: sparse LU of the full symmetric matrix.
     ++timings_.indefinite;
     const Eigen::SparseMatrix<double> full = r.selfadjointView<Eigen::Lower>();

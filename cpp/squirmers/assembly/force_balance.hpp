@@ -18,7 +18,8 @@
 // over-counts the shielding of collective motions (every pair at N = 64: smallest
 // eigenvalue ≈ −7·6π at c = 0.1; benchmarks/results/r_definiteness.txt). When the
 // Cholesky factorisation fails, the direct solvers fall back to LU with partial pivoting
-// (dense) or sparse LU, and count it (Timings::indefinite). Units a = μ = 1.
+// (dense) or sparse LU, and count it (Timings::indefinite). After a fallback the next
+// solves go straight to LU, trying Cholesky again every kCholeskyRetry solves. Units a = μ = 1.
 #pragma once
 
 #include <Eigen/IterativeLinearSolvers>
@@ -106,6 +107,9 @@ class ForceBalance {
                            Eigen::IncompleteCholesky<double, Eigen::Lower>>
       cg_;
   Timings timings_;
+  static constexpr long kCholeskyRetry = 64;
+  long lu_streak_ = -1;  // solves since the last Cholesky failure (−1: Cholesky worked)
+  bool try_cholesky();
 };
 
 }  // namespace squirmers::assembly
