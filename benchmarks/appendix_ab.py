@@ -7,7 +7,7 @@ B: random sequential addition (hard spheres, no minimum gap), 300 realisations p
    c = 0.025 ... 0.1, against 1 + 2.5c + 5.0c^2; the c^2 coefficient fitted with its error.
 
 The pairwise-additive R of 64 spheres with every minimum-image pair is indefinite (three
-negative eigenvalues, the collective translations: benchmarks/r_definiteness.cpp), so the
+negative eigenvalues, the collective translations: benchmarks/r_collective_modes.cpp), so the
 'all pairs' rows solve R U* = Phi:E by LU; rows with a cutoff use Cholesky where R is
 positive definite and count the realisations where it is not.
 

@@ -141,8 +141,11 @@ def test_bad_input():
 
 def test_indefinite_R_needs_lu():
     # 64 spheres with every pair: R has three negative eigenvalues (the collective
-    # translations; benchmarks/results/r_definiteness.txt): Cholesky refuses, LU solves.
+    # translations; benchmarks/results/r_collective_modes.txt): Cholesky refuses, LU solves,
+    # and 'auto' (the engine's fallback) gives the LU result.
     sc = squirmers.Scene(n=64, c=0.05, Sq=0.0, initial="lattice")
     with pytest.raises(RuntimeError, match="not positive definite"):
-        static_rheology(sc)
-    assert static_rheology(sc, factorisation="lu")["eta_xy"] > 1.0
+        static_rheology(sc, factorisation="cholesky")
+    lu = static_rheology(sc, factorisation="lu")["eta_xy"]
+    assert static_rheology(sc)["eta_xy"] == lu
+    assert lu > 1.0

@@ -44,13 +44,19 @@ void bind_stress(py::module_& m) {
 
   py::class_<StressEvaluator>(s, "StressEvaluator")
       .def(py::init([](const dynamics::Scene& scene, const std::string& factorisation) {
-             if (factorisation != "cholesky" && factorisation != "lu")
-               throw std::invalid_argument("factorisation must be 'cholesky' or 'lu', got '" +
+             Factorisation how;
+             if (factorisation == "auto")
+               how = Factorisation::Auto;
+             else if (factorisation == "cholesky")
+               how = Factorisation::Cholesky;
+             else if (factorisation == "lu")
+               how = Factorisation::LU;
+             else
+               throw std::invalid_argument("factorisation must be 'auto', 'cholesky' or 'lu', got '" +
                                            factorisation + "'");
-             return make_evaluator(scene, factorisation == "lu" ? Factorisation::LU
-                                                                : Factorisation::Cholesky);
+             return make_evaluator(scene, how);
            }),
-           py::arg("scene"), py::arg("factorisation") = "cholesky")
+           py::arg("scene"), py::arg("factorisation") = "auto")
       .def(
           "evaluate",
           [](const StressEvaluator& ev, box::ConstRefX3 x, box::ConstRefX3 e, double delta) {

@@ -337,3 +337,44 @@ TEST(ForceBalance, TermsValidateNamesField) {
   t.g_hat = Vec3(0, 0, 2);
   EXPECT_THROW(t.validate(), std::invalid_argument);
 }
+
+// ---------------------------------------------------------------- against resistance::pair_blocks
+
+#include "squirmers/resistance/pair_matrix.hpp"
+
+TEST(Assembly, PairBlocksAgreeWithResistanceAreaPairMatrices) {
+  // Two independent writings of resistance.md §1 (this area's pair_blocks.cpp and the
+  // resistance area's pair_matrix.cpp) on the real tabulated scalars, several separations
+  // and directions. Both are the same formulas evaluated in a different order: 1e-12
+  // relative to the largest entry (6π/(4ξ) at ξ = 1e-3: ~5e3).
+  const auto& table = resistance::default_table();
+  std::mt19937_64 g(21);
+  std::normal_distribution<double> nd;
+  for (double s : {2.001, 2.05, 2.5, 3.7, 9.0}) {
+    const Vec3 d = Vec3(nd(g), nd(g), nd(g)).normalized();
+    const ResistanceScalars f = table(s);
+    const resistance::PairBlocks ex = resistance::pair_blocks(s * d, resistance::pair_excess(f));
+    const resistance::PairBlocks full = resistance::pair_blocks(s * d, f);
+    const PairR r = pair_R(f, d);
+    const PairStresslet st = pair_stresslet(f, d);
+    const double tol = 1e-12 * std::max(1.0, r.self_i.cwiseAbs().maxCoeff());
+    Mat6 self_i, self_j, cross;
+    self_i << ex.A[0][0], ex.B[0][0].transpose(), ex.B[0][0], ex.C[0][0];
+    self_j << ex.A[1][1], ex.B[1][1].transpose(), ex.B[1][1], ex.C[1][1];
+    cross << full.A[0][1], full.B[1][0].transpose(), full.B[0][1], full.C[0][1];
+    EXPECT_LT((r.self_i - self_i).cwiseAbs().maxCoeff(), tol) << s;
+    EXPECT_LT((r.self_j - self_j).cwiseAbs().maxCoeff(), tol) << s;
+    EXPECT_LT((r.cross - cross).cwiseAbs().maxCoeff(), tol) << s;
+    Mat56 su;
+    su << full.G[0][1], full.H[0][1];
+    EXPECT_LT((st.su_ij - su).cwiseAbs().maxCoeff(), tol) << s;
+    su << full.G[1][0], full.H[1][0];
+    EXPECT_LT((st.su_ji - su).cwiseAbs().maxCoeff(), tol) << s;
+    su << ex.G[0][0], ex.H[0][0];
+    EXPECT_LT((st.su_ii - su).cwiseAbs().maxCoeff(), tol) << s;
+    su << ex.G[1][1], ex.H[1][1];
+    EXPECT_LT((st.su_jj - su).cwiseAbs().maxCoeff(), tol) << s;
+    EXPECT_LT((st.se_self - ex.M[0][0]).cwiseAbs().maxCoeff(), tol) << s;
+    EXPECT_LT((st.se_cross - full.M[0][1]).cwiseAbs().maxCoeff(), tol) << s;
+  }
+}

@@ -77,11 +77,12 @@ class StressEvaluator:
     """Evaluates the particle stress of configurations under one scene's physics (the
     engine's domain, background flow, squirming, gravity and repulsion; no time stepping).
 
-    ``factorisation``: 'cholesky' (the engine's; R must be positive definite) or 'lu'
-    (any non-singular R: the pairwise-additive R of many spheres without a cutoff is
-    indefinite in its three collective-translation modes, docs/stress.md)."""
+    ``factorisation``: 'auto' (the engine's: Cholesky, LU when R is not positive
+    definite), 'cholesky' (refuse an indefinite R) or 'lu'. The pairwise-additive R of many
+    spheres without a cutoff is indefinite in its three collective-translation modes
+    (docs/stress.md)."""
 
-    def __init__(self, scene: Scene, factorisation: str = "cholesky"):
+    def __init__(self, scene: Scene, factorisation: str = "auto"):
         self._scene = scene
         self._cpp_obj = _core.stress.StressEvaluator(scene.to_core(), factorisation)
 
@@ -114,13 +115,13 @@ class StressEvaluator:
 
 
 def particle_stress(scene: Scene, positions, orientations, t: float = 0.0,
-                    factorisation: str = "cholesky") -> ParticleStress:
+                    factorisation: str = "auto") -> ParticleStress:
     """ParticleStress of one configuration (see StressEvaluator)."""
     return StressEvaluator(scene, factorisation)(positions, orientations, t)
 
 
 def static_rheology(scene: Scene, positions=None, orientations=None, t: float = 0.0,
-                    factorisation: str = "cholesky") -> dict:
+                    factorisation: str = "auto") -> dict:
     """Instantaneous rheology of one configuration, without time stepping: the particle
     average of H (3, 3) as "H", of its three contributions ("shearing", "squirming",
     "bottom_heaviness"), and eta_xy, eta_yx, phi1, phi2, H_sym, H_anti

@@ -1,16 +1,13 @@
 #include "squirmers/assembly/default_resistance.hpp"
 
-#include "squirmers/core/errors.hpp"
+#include "squirmers/resistance/scalars.hpp"
 
 namespace squirmers::assembly {
 
-// The resistance area has not landed on this branch yet: a scene whose spheres interact
-// stops with this error; single-sphere scenes (no pairs) never call it.
+// The tabulated evaluator (resistance.md §3; accuracy in docs/resistance.md), shared.
 ResistanceFunctions default_resistance() {
-  return [](double) -> ResistanceScalars {
-    throw core::SimulationError(
-        "inert resistance functions (cpp/squirmers/resistance) are not built into this version");
-  };
+  const resistance::Table& table = resistance::default_table();
+  return [&table](double s) -> ResistanceScalars { return table(s); };
 }
 
 }  // namespace squirmers::assembly

@@ -12,7 +12,14 @@
 //
 // Solvers: dense Cholesky (Eigen LLT) of the full R, or sparse Cholesky (Eigen
 // SimplicialLLT, AMD ordering; the symbolic analysis is reused while the pair pattern is
-// unchanged) when a cutoff makes R sparse. Units a = μ = 1.
+// unchanged) when a cutoff makes R sparse, or preconditioned conjugate gradients.
+//
+// R is NOT positive definite in general: pairwise addition of the two-sphere resistances
+// over-counts the shielding of collective motions (every pair at N = 64: smallest
+// eigenvalue ≈ −7·6π at c = 0.1; benchmarks/results/r_definiteness.txt). When the
+// Cholesky factorisation fails, the direct solvers fall back to LU with partial pivoting
+// (dense) or sparse LU, and count it (Timings::indefinite). After a fallback the next
+// solves go straight to LU, trying Cholesky again every kCholeskyRetry solves. Units a = μ = 1.
 #pragma once
 
 #include <Eigen/IterativeLinearSolvers>
@@ -51,6 +58,7 @@ struct Timings {
   double solve = 0.0;     // Cholesky factorisation and substitution
   long calls = 0;
   long iterations = 0;    // conjugate-gradient iterations (Iterative)
+  long indefinite = 0;    // solves where R was not positive definite (LU fallback used)
 };
 
 class ForceBalance {
@@ -92,13 +100,16 @@ class ForceBalance {
   box::PairList pairs_;
   double min_gap_ = std::numeric_limits<double>::infinity();
   Eigen::VectorXd rhs_, sol_;
-  Eigen::MatrixXd dense_;
+  Eigen::MatrixXd dense_, dense_copy_;
   Eigen::SimplicialLLT<Eigen::SparseMatrix<double>, Eigen::Lower> sparse_;
   std::vector<std::pair<int, int>> pattern_;  // pair pattern of the sparse analysis
   Eigen::ConjugateGradient<Eigen::SparseMatrix<double>, Eigen::Lower,
                            Eigen::IncompleteCholesky<double, Eigen::Lower>>
       cg_;
   Timings timings_;
+  static constexpr long kCholeskyRetry = 64;
+  long lu_streak_ = -1;  // solves since the last Cholesky failure (−1: Cholesky worked)
+  bool try_cholesky();
 };
 
 }  // namespace squirmers::assembly

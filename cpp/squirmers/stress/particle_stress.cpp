@@ -40,32 +40,38 @@ RowMatX9 tensors(const RowMatX5& s) {
   return out;
 }
 
+// LU with partial pivoting and one step of iterative refinement, as the engine's
+// ForceBalance does when R is not positive definite.
+Eigen::MatrixXd solve_lu(const Eigen::MatrixXd& r, const Eigen::MatrixXd& b) {
+  const Eigen::PartialPivLU<Eigen::MatrixXd> lu(r);
+  Eigen::MatrixXd x = lu.solve(b);
+  x += lu.solve(b - r * x);
+  return x;
+}
+
 // U* solutions X (6N × 3) of R·X = B, one factorisation.
 Eigen::MatrixXd solve_columns(int n, const box::PairList& pairs,
                               const std::vector<assembly::ResistanceScalars>& f, bool dense,
                               Factorisation how, const Eigen::MatrixXd& b) {
-  if (how == Factorisation::LU) {
+  const char* refused = "resistance matrix R is not positive definite (Cholesky; "
+                        "factorisation 'auto' or 'lu' solves it by LU)";
+  if (dense || how == Factorisation::LU) {
     Eigen::MatrixXd r;
     assembly::assemble_R_dense(n, pairs, f, r);
-    const Eigen::PartialPivLU<Eigen::MatrixXd> lu(r);
-    const double det_scale = lu.matrixLU().diagonal().cwiseAbs().minCoeff();
-    if (!(det_scale > 1e-12 * r.diagonal().cwiseAbs().maxCoeff()))
-      throw core::SimulationError("resistance matrix R is singular (LU)");
-    return lu.solve(b);
-  }
-  if (dense) {
-    Eigen::MatrixXd r;
-    assembly::assemble_R_dense(n, pairs, f, r);
-    Eigen::LLT<Eigen::Ref<Eigen::MatrixXd>> llt(r);
-    if (llt.info() != Eigen::Success)
-      throw core::SimulationError("resistance matrix R is not positive definite (dense Cholesky)");
-    return llt.solve(b);
+    if (how != Factorisation::LU) {
+      const Eigen::LLT<Eigen::MatrixXd> llt(r);
+      if (llt.info() == Eigen::Success) return llt.solve(b);
+      if (how == Factorisation::Cholesky) throw core::SimulationError(refused);
+    }
+    return solve_lu(r, b);
   }
   const Eigen::SparseMatrix<double> r = assembly::assemble_R_sparse(n, pairs, f);
-  Eigen::SimplicialLLT<Eigen::SparseMatrix<double>, Eigen::Lower> llt(r);
-  if (llt.info() != Eigen::Success)
-    throw core::SimulationError("resistance matrix R is not positive definite (sparse Cholesky)");
-  return llt.solve(b);
+  const Eigen::SimplicialLLT<Eigen::SparseMatrix<double>, Eigen::Lower> llt(r);
+  if (llt.info() == Eigen::Success) return llt.solve(b);
+  if (how == Factorisation::Cholesky) throw core::SimulationError(refused);
+  Eigen::MatrixXd rd;  // not positive definite: dense LU of the full matrix
+  assembly::assemble_R_dense(n, pairs, f, rd);
+  return solve_lu(rd, b);
 }
 
 }  // namespace

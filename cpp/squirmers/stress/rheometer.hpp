@@ -36,10 +36,10 @@ assembly::ResistanceFunctions table_functions();
 StressEvaluator make_evaluator(const dynamics::Scene& scene,
                                assembly::ResistanceFunctions resistance,
                                std::shared_ptr<const assembly::SquirmingModel> squirming,
-                               Factorisation factorisation = Factorisation::Cholesky);
+                               Factorisation factorisation = Factorisation::Auto);
 // With table_functions() and the solitary squirming model (no pair database yet).
 StressEvaluator make_evaluator(const dynamics::Scene& scene,
-                               Factorisation factorisation = Factorisation::Cholesky);
+                               Factorisation factorisation = Factorisation::Auto);
 
 class Rheometer {
  public:
