@@ -38,10 +38,37 @@ def machine() -> str:
     return f"{platform.machine()}, {model}"
 
 
-def run_one(scene: squirmers.Scene, t_end: float, sample_every: int, state_every: int):
+def run_one(scene: squirmers.Scene, t_end: float, sample_every: int, state_every: int,
+            chunk: float = 5.0):
+    """The run in chunks of ``chunk`` time units, so that a failed step keeps the samples
+    before it. Returns (record, wall seconds, failure message or '')."""
     t0 = time.time()
-    rec = Rheometer(scene).run(t_end, sample_every, state_every)
-    return rec, time.time() - t0
+    rh = Rheometer(scene)
+    parts, failure = [], ""
+    t = 0.0
+    while t < t_end - 1e-9:
+        t = min(t + chunk, t_end)
+        try:
+            rec = rh.run(t, sample_every, state_every)
+        except RuntimeError as ex:
+            failure = str(ex)
+            break
+        parts.append(rec if not parts else _drop_first(rec))
+    return _concat(parts), time.time() - t0, failure
+
+
+def _drop_first(rec: RheologyRecord) -> RheologyRecord:
+    keep = rec.state_t > rec.t[0] + 1e-12
+    return RheologyRecord(rec.scene, rec.t[1:], rec.pieces[1:], rec.U[1:], rec.W[1:],
+                          rec.min_gap[1:], rec.state_t[keep], rec.positions[keep],
+                          rec.orientations[keep])
+
+
+def _concat(parts: list[RheologyRecord]) -> RheologyRecord:
+    cat = {k: np.concatenate([getattr(p, k) for p in parts])
+           for k in ("t", "pieces", "U", "W", "min_gap", "state_t", "positions",
+                     "orientations")}
+    return RheologyRecord(parts[0].scene, **cat)
 
 
 def main() -> None:
@@ -64,7 +91,9 @@ def main() -> None:
         base["cutoff"] = args.cutoff
     out = pathlib.Path(args.out)
     out.parent.mkdir(parents=True, exist_ok=True)
-    lines = [f"# {' '.join(['python benchmarks/shear_runs.py', args.scene] + [f'--seeds {s}' for s in args.seeds])}",
+    cmd = ["python benchmarks/shear_runs.py", args.scene, "--seeds",
+           *map(str, args.seeds), "--t-end", str(args.t_end), "--out", args.out]
+    lines = [f"# {' '.join(cmd)}",
              f"# machine: {machine()}; scene: {json.dumps(base)}",
              f"# t = 0...{args.t_end}, averages over t >= {args.t_from}, sample every "
              f"{args.sample_every} steps, errors: block averages (8 blocks) per seed, "
@@ -75,7 +104,9 @@ def main() -> None:
     tables, recs = [], []
     for seed in args.seeds:
         scene = squirmers.Scene.from_dict({**base, "seed": seed})
-        rec, wall = run_one(scene, args.t_end, args.sample_every, args.state_every)
+        rec, wall, failure = run_one(scene, args.t_end, args.sample_every, args.state_every)
+        if failure:
+            lines.append(f"\n## seed {seed}: STOPPED at t = {rec.t[-1]:.3f}: {failure}")
         rec.save(out.with_suffix(f".seed{seed}.npz"))
         tab = analysis.summarize(rec, args.t_from)
         tables.append(tab)

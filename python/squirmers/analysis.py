@@ -146,7 +146,8 @@ def _cube_sphere_fraction(r: np.ndarray, h: float, nz: int = 96) -> np.ndarray:
 
 def minimum_image_shell_volume(r_lo, r_hi, side: float, nr: int = 48) -> np.ndarray:
     """Volume of the shells r_lo < r < r_hi inside the minimum-image cube of side L (what a
-    uniform distribution fills): integral of 4 pi r^2 f(r) dr, Gauss-Legendre in r."""
+    uniform distribution fills): integral of 4 pi r^2 f(r) dr, Gauss-Legendre in r
+    (relative accuracy ~1e-7, tests/test_analysis.py)."""
     r_lo = np.atleast_1d(np.asarray(r_lo, dtype=float))
     r_hi = np.atleast_1d(np.asarray(r_hi, dtype=float))
     h = 0.5 * side
@@ -190,8 +191,8 @@ def pair_distribution(positions, side: float, offsets, edges=None):
     """p(r) (paper 3.1) against the surface gap eps: positions (K, N, 3) of K states in the
     periodic cube of side L with Lees-Edwards offsets (K,). Normalised by the number of
     pairs a uniform distribution puts in each bin of the minimum-image cube,
-    K N(N-1)/2 V_bin/L^3, so uniform gives 1 at every gap (beyond L/2 too).
-    Returns (edges, p, counts); edges default to ``gap_bins()``."""
+    K N(N-1)/2 V_bin/L^3, so uniform gives 1 at every gap (beyond L/2 too; NaN in bins
+    beyond the cube's corner). Returns (edges, p, counts); edges default to ``gap_bins()``."""
     x = np.asarray(positions, dtype=float)
     if x.ndim != 3 or x.shape[2] != 3:
         raise ValueError(f"positions must have shape (K, N, 3), got {x.shape}")
@@ -200,7 +201,9 @@ def pair_distribution(positions, side: float, offsets, edges=None):
     counts, _ = np.histogram(pair_gaps(x, side, offsets), bins=edges)
     vol = minimum_image_shell_volume(edges[:-1] + 2.0, edges[1:] + 2.0, side)
     expected = k * 0.5 * n * (n - 1) * vol / side**3
-    return edges, counts / expected, counts
+    # Bins beyond the cube's corner (r > L sqrt3 / 2) hold no pair: p is undefined there.
+    p = np.divide(counts, expected, out=np.full(len(counts), np.nan), where=expected > 0)
+    return edges, p, counts
 
 
 def record_pair_distribution(record: RheologyRecord, t_from: float = 20.0, edges=None):
