@@ -54,6 +54,7 @@ def run_one(scene: squirmers.Scene, t_end: float, sample_every: int, state_every
             failure = str(ex)
             break
         parts.append(rec if not parts else _drop_first(rec))
+        print(f"t = {t:g}: wall {time.time() - t0:.0f} s", flush=True)
     return _concat(parts), time.time() - t0, failure
 
 

@@ -47,11 +47,11 @@ def main() -> None:
     print(f"# scene {BASE}, H_xy averaged over t = 0...{args.t_end} (samples every "
           f"{SAMPLE_DT})")
     families = {
-        "ab4 dt (all pairs)": [dict(dt=dt) for dt in (4e-3, 2e-3, 1e-3, 5e-4, 2.5e-4)],
+        "ab4 dt (all pairs)": [dict(dt=dt) for dt in (8e-3, 4e-3, 2e-3, 1e-3, 5e-4)],
         "dopri5 tol (all pairs)": [dict(integrator="dopri5", dt=SAMPLE_DT, tol=tol)
-                                   for tol in (1e-4, 1e-5, 1e-6)],
-        "cutoff (ab4 dt = 1e-3)": [dict(dt=1e-3, cutoff=cut)
-                                   for cut in (2.5, 3.0, 4.0, 5.0, 6.0, math.inf)],
+                                   for tol in (1e-4, 1e-5)],
+        "cutoff (ab4 dt = 2e-3)": [dict(dt=2e-3, cutoff=cut)
+                                   for cut in (3.0, 4.0, 6.0, math.inf)],
     }
     for name, runs in families.items():
         print(f"\n## {name}\n# setting  H_xy  |error| vs last  wall s per unit time  "

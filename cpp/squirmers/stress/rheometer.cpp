@@ -3,7 +3,7 @@
 #include <utility>
 
 #include "squirmers/core/errors.hpp"
-#include "squirmers/resistance/scalars.hpp"
+#include "squirmers/assembly/default_resistance.hpp"
 
 namespace squirmers::stress {
 
@@ -13,11 +13,6 @@ Eigen::Matrix<double, kNumPieces, 9, Eigen::RowMajor> average_pieces(const Parti
                                    &s.drag_squirm, &s.torque, &s.drag_torque};
   for (int k = 0; k < kNumPieces; ++k) m.row(k) = p[k]->colwise().mean();
   return m;
-}
-
-assembly::ResistanceFunctions table_functions() {
-  const resistance::Table* t = &resistance::default_table();
-  return [t](double s) -> assembly::ResistanceScalars { return (*t)(s); };
 }
 
 StressEvaluator make_evaluator(const dynamics::Scene& scene,
@@ -30,12 +25,12 @@ StressEvaluator make_evaluator(const dynamics::Scene& scene,
 }
 
 StressEvaluator make_evaluator(const dynamics::Scene& scene, Factorisation factorisation) {
-  return make_evaluator(scene, table_functions(), std::make_shared<assembly::SolitarySquirming>(),
+  return make_evaluator(scene, assembly::default_resistance(), std::make_shared<assembly::SolitarySquirming>(),
                         factorisation);
 }
 
 Rheometer::Rheometer(dynamics::Scene scene)
-    : Rheometer(std::move(scene), table_functions(),
+    : Rheometer(std::move(scene), assembly::default_resistance(),
                 std::make_shared<assembly::SolitarySquirming>()) {}
 
 Rheometer::Rheometer(dynamics::Scene scene, assembly::ResistanceFunctions resistance,

@@ -28,22 +28,19 @@ struct RheologyRecord {
 // elastic, squirm, drag_squirm, torque, drag_torque).
 Eigen::Matrix<double, kNumPieces, 9, Eigen::RowMajor> average_pieces(const ParticleStress& s);
 
-// The inert two-sphere functions used by default here: resistance::default_table(), the
-// table the engine's assembly::default_resistance() serves once it is wired to it.
-assembly::ResistanceFunctions table_functions();
-
 // StressEvaluator of a scene with the same physics as its Simulation.
 StressEvaluator make_evaluator(const dynamics::Scene& scene,
                                assembly::ResistanceFunctions resistance,
                                std::shared_ptr<const assembly::SquirmingModel> squirming,
                                Factorisation factorisation = Factorisation::Auto);
-// With table_functions() and the solitary squirming model (no pair database yet).
+// With the engine's defaults: assembly::default_resistance() and the solitary squirming
+// model (no pair database yet).
 StressEvaluator make_evaluator(const dynamics::Scene& scene,
                                Factorisation factorisation = Factorisation::Auto);
 
 class Rheometer {
  public:
-  // table_functions() and the solitary squirming model.
+  // The engine's defaults (as make_evaluator(scene)).
   explicit Rheometer(dynamics::Scene scene);
   Rheometer(dynamics::Scene scene, assembly::ResistanceFunctions resistance,
             std::shared_ptr<const assembly::SquirmingModel> squirming);
