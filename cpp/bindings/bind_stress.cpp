@@ -68,7 +68,8 @@ void bind_stress(py::module_& m) {
             return to_dict(p);
           },
           py::arg("positions").noconvert(), py::arg("orientations").noconvert(),
-          py::arg("delta"));
+          py::arg("delta"))
+      .def_property_readonly("domain", &StressEvaluator::domain);
 
   py::class_<Rheometer>(s, "Rheometer")
       .def(py::init<dynamics::Scene>(), py::arg("scene"))

@@ -171,7 +171,8 @@ def gap_bins(lo: float = 1e-6, hi: float = 10.0, per_decade: int = 10) -> np.nda
 
 
 def _offsets(times, side: float, shear_rate: float) -> np.ndarray:
-    return np.mod(shear_rate * side * np.asarray(times, dtype=float), side)
+    dom = _core.box.Domain.lees_edwards(float(side), float(shear_rate))
+    return np.array([dom.offset(float(t)) for t in np.atleast_1d(times)])
 
 
 def pair_gaps(positions, side: float, offsets) -> np.ndarray:

@@ -91,11 +91,9 @@ class StressEvaluator:
         return self._scene
 
     def offset(self, t: float) -> float:
-        """Lees-Edwards image offset delta(t) = (shear rate L t) mod L of the scene's box."""
-        if self._scene.domain != "periodic" or not np.isfinite(self._scene.Sq):
-            return 0.0
-        side = self._scene.side
-        return float(np.mod(side * t, side))
+        """Lees-Edwards image offset delta(t) = (shear rate L t) mod L of the scene's box
+        (0 unbounded or in still fluid)."""
+        return float(self._cpp_obj.domain.offset(float(t)))
 
     def __call__(self, positions, orientations, t: float = 0.0) -> ParticleStress:
         """ParticleStress of positions (N, 3), unit orientations (N, 3) at time t (which sets

@@ -1,6 +1,7 @@
 #include "squirmers/stress/particle_stress.hpp"
 
 #include <Eigen/SparseCholesky>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <utility>
