@@ -131,7 +131,8 @@ def main() -> None:
     side = squirmers.Scene.from_dict(base).side
     vol = analysis.minimum_image_shell_volume(edges[:-1] + 2, edges[1:] + 2, side)
     p = counts / (k_states * 0.5 * n * (n - 1) * vol / side**3)
-    lines.append("\n## p(r) against the surface gap (all seeds, t >= t_from)\n# gap_lo gap_hi p count")
+    lines.append("\n## p(r) against the surface gap (all seeds, t >= t_from)\n"
+                 "# gap_lo gap_hi p count")
     for a, b, pv, cv in zip(edges[:-1], edges[1:], p, counts):
         lines.append(f"{a:.3e} {b:.3e} {pv:.4g} {int(cv)}")
     for axis in range(3):

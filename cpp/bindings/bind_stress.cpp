@@ -52,8 +52,9 @@ void bind_stress(py::module_& m) {
              else if (factorisation == "lu")
                how = Factorisation::LU;
              else
-               throw std::invalid_argument("factorisation must be 'auto', 'cholesky' or 'lu', got '" +
-                                           factorisation + "'");
+               throw std::invalid_argument(
+                   "factorisation must be 'auto', 'cholesky' or 'lu', got '" + factorisation +
+                   "'");
              return make_evaluator(scene, how);
            }),
            py::arg("scene"), py::arg("factorisation") = "auto")

@@ -112,7 +112,8 @@ ParticleStress StressEvaluator::evaluate(box::ConstRefX3 x, box::ConstRefX3 e,
   if (terms_.B1 != 0.0 || terms_.B2 != 0.0)
     squirming_->add(e, pairs, terms_.B1, terms_.B2, b.col(1), &s_sq);
   if (terms_.torque != 0.0) assembly::add_gravity_torque(terms_.torque, terms_.g_hat, e, b.col(2));
-  if (!b.allFinite()) throw core::SimulationError("non-finite force or torque in the right-hand side");
+  if (!b.allFinite())
+    throw core::SimulationError("non-finite force or torque in the right-hand side");
 
   const bool dense = std::isinf(terms_.cutoff) || terms_.solver == assembly::SolverKind::Dense;
   const Eigen::MatrixXd u = b.isZero(0.0) ? Eigen::MatrixXd::Zero(6 * n, 3)

@@ -25,8 +25,8 @@ StressEvaluator make_evaluator(const dynamics::Scene& scene,
 }
 
 StressEvaluator make_evaluator(const dynamics::Scene& scene, Factorisation factorisation) {
-  return make_evaluator(scene, assembly::default_resistance(), std::make_shared<assembly::SolitarySquirming>(),
-                        factorisation);
+  return make_evaluator(scene, assembly::default_resistance(),
+                        std::make_shared<assembly::SolitarySquirming>(), factorisation);
 }
 
 Rheometer::Rheometer(dynamics::Scene scene)
