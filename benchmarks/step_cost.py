@@ -4,8 +4,8 @@ floor of the solve.
 
 Scene: the paper's (model.md §1, §10): c = 0.1, Sq = 1, beta = 5, J_sh = 1e-2,
 alpha2 = 1000, random start (surface gaps >= 0.01), AB4 with dt = 1e-3. Each case takes a
-few steps (the RK4 start included, so every step costs one to four solves); the table
-reports medians over steps of the per-evaluation cost.
+few evaluations of the force balance on the random start (one AB4 step costs one
+evaluation); the table reports medians.
 
 Floor: a dense Cholesky of the 6N x 6N matrix costs (6N)^3/3 flops; at the single-core
 dense matrix-multiply rate measured here (numpy, one BLAS thread) that is the fastest any
@@ -27,7 +27,7 @@ os.environ.setdefault("OMP_NUM_THREADS", "1")
 
 import numpy as np  # noqa: E402
 
-from squirmers import Scene, Simulation  # noqa: E402
+from squirmers import Scene, Simulation, SimulationError  # noqa: E402
 
 
 def gemm_rate() -> float:
@@ -43,24 +43,26 @@ def gemm_rate() -> float:
 
 
 def per_evaluation(n: int, cutoff: float, solver: str, evaluations: int) -> dict:
+    """Median cost of one force-balance evaluation (what one AB4 step costs) on the random
+    start, after one warm-up evaluation (allocations, first sparse analysis)."""
     scene = Scene(n=n, c=0.1, Sq=1.0, beta=5.0, J_sh=1e-2, alpha2=1000.0, seed=1,
                   cutoff=cutoff, solver=solver, dt=1e-3)
     sim = Simulation(scene)
+    try:
+        sim.velocities()
+    except SimulationError as err:
+        return {"failed": str(err)}
     rows = []
-    # Warm-up evaluation (allocations, first sparse analysis), then one at a time.
-    sim.velocities()
     for _ in range(evaluations):
         before = sim.timings()
         t0 = time.perf_counter()
-        sim.advance(sim.state.t + scene.dt, 1)
+        sim.velocities()
         wall = time.perf_counter() - t0
         after = sim.timings()
-        calls = after["calls"] - before["calls"]
-        rows.append({k: (after[k] - before[k]) / calls for k in ("pairs", "assembly", "solve")}
-                    | {"wall": wall / calls,
-                       "iterations": (after["iterations"] - before["iterations"]) / calls})
-    med = {k: float(np.median([r[k] for r in rows])) for k in rows[0]}
-    return med
+        rows.append({k: after[k] - before[k] for k in ("pairs", "assembly", "solve",
+                                                       "iterations", "indefinite")}
+                    | {"wall": wall})
+    return {k: float(np.median([r[k] for r in rows])) for k in rows[0]}
 
 
 def main() -> None:
@@ -71,20 +73,26 @@ def main() -> None:
     print(f"# machine: {platform.machine()}, {os.cpu_count()} cores, {model}; one thread")
     print(f"# single-core dense GEMM rate: {rate / 1e9:.1f} Gflop/s")
     print("# per evaluation of the force balance (one solve), medians over steps; seconds")
+    print("# LU: solves where R was not positive definite (Cholesky failed, LU used)")
     print(f"{'N':>5} {'interactions':>14} {'solver':>9} {'search':>9} {'assembly':>9} "
-          f"{'solve':>9} {'total':>9} {'CG its':>7} {'dense floor':>11}")
+          f"{'solve':>9} {'total':>9} {'CG its':>7} {'LU':>3} {'dense floor':>11}")
     cases = [
         (64, np.inf, "dense", 20), (512, np.inf, "dense", 3),
-        (64, 4.0, "sparse", 20), (512, 4.0, "sparse", 5), (4096, 4.0, "sparse", 2),
-        (64, 4.0, "iterative", 20), (512, 4.0, "iterative", 10), (4096, 4.0, "iterative", 5),
+        (64, 4.0, "sparse", 20), (512, 4.0, "sparse", 5), (4096, 4.0, "sparse", 1),
+        (512, 4.0, "iterative", 5), (4096, 4.0, "iterative", 3),
+        (64, 2.2, "sparse", 20), (512, 2.2, "sparse", 10), (4096, 2.2, "sparse", 5),
+        (4096, 2.2, "iterative", 5), (4096, 3.0, "iterative", 5),
     ]
     for n, cutoff, solver, evals in cases:
         floor = (6 * n) ** 3 / 3 / rate
         r = per_evaluation(n, cutoff, solver, evals)
         label = "every pair" if np.isinf(cutoff) else f"cutoff {cutoff:g}a"
+        if "failed" in r:
+            print(f"{n:>5} {label:>14} {solver:>9}  failed: {r['failed'][:80]}", flush=True)
+            continue
         print(f"{n:>5} {label:>14} {solver:>9} {r['pairs']:9.2e} {r['assembly']:9.2e} "
-              f"{r['solve']:9.2e} {r['wall']:9.2e} {r['iterations']:7.1f} {floor:11.2e}",
-              flush=True)
+              f"{r['solve']:9.2e} {r['wall']:9.2e} {r['iterations']:7.1f} "
+              f"{int(r['indefinite']):>3} {floor:11.2e}", flush=True)
     n = 4096
     print(f"{n:>5} {'every pair':>14} {'dense':>9} {'(not run: R is 24576^2, 4.8 GB)':>41} "
           f"{(6 * n) ** 3 / 3 / rate:11.2e}")
