@@ -249,13 +249,16 @@ def _axes(ax):
     return fig, ax
 
 
-def plot_pair_distribution(curves: dict, ax=None):
-    """Paper figure 4: p(r) against the surface gap, log axis. curves: {label: (edges, p)}."""
+def plot_pair_distribution(curves: dict, ax=None, logy: bool = True):
+    """Paper figure 4: p(r) against the surface gap, log axes (``logy``: p too; empty bins
+    are then left out). curves: {label: (edges, p)}."""
     fig, ax = _axes(ax)
     for label, (edges, p) in curves.items():
         mid = np.sqrt(edges[:-1] * edges[1:])
         ax.plot(mid, p, marker=".", label=label)
     ax.set_xscale("log")
+    if logy:
+        ax.set_yscale("log")
     ax.set_xlabel(r"surface gap $\varepsilon$")
     ax.set_ylabel(r"$p(r)$")
     ax.axhline(1.0, color="0.6", lw=0.8)
