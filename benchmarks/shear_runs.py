@@ -15,6 +15,7 @@ from __future__ import annotations
 
 import argparse
 import json
+import math
 
 import pathlib
 import platform
@@ -83,6 +84,8 @@ def main() -> None:
     ap.add_argument("--sample-every", type=int, default=10)
     ap.add_argument("--state-every", type=int, default=10)
     ap.add_argument("--out", required=True)
+    ap.add_argument("--reuse", action="store_true",
+                    help="load a seed's .npz from an earlier run of the same command if present")
     args = ap.parse_args()
 
     base = json.loads(pathlib.Path(args.scene).read_text())
@@ -105,15 +108,21 @@ def main() -> None:
     tables, recs = [], []
     for seed in args.seeds:
         scene = squirmers.Scene.from_dict({**base, "seed": seed})
-        rec, wall, failure = run_one(scene, args.t_end, args.sample_every, args.state_every)
+        saved = out.with_suffix(f".seed{seed}.npz")
+        if args.reuse and saved.exists():
+            rec, wall, failure = RheologyRecord.load(saved), math.nan, ""
+        else:
+            rec, wall, failure = run_one(scene, args.t_end, args.sample_every,
+                                         args.state_every)
         if failure:
             lines.append(f"\n## seed {seed}: STOPPED at t = {rec.t[-1]:.3f}: {failure}")
-        rec.save(out.with_suffix(f".seed{seed}.npz"))
+        rec.save(saved)
         tab = analysis.summarize(rec, args.t_from)
         tables.append(tab)
         recs.append(rec)
-        lines.append(f"\n## seed {seed}: wall {wall:.1f} s ({wall / args.t_end:.3f} s per unit "
-                     f"time), min gap over run {np.min(rec.min_gap):.3g}")
+        cost = ("samples reused from an earlier run" if math.isnan(wall) else
+                f"wall {wall:.1f} s ({wall / args.t_end:.3f} s per unit time)")
+        lines.append(f"\n## seed {seed}: {cost}, min gap over run {np.min(rec.min_gap):.3g}")
         lines.append(analysis.format_table(tab))
         out.write_text("\n".join(lines) + "\n")
     keys = list(tables[0])
