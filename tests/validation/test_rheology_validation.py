@@ -48,14 +48,20 @@ def test_appendix_b_random_sequential_addition(c):
     assert abs(m - (1 + 2.5 * c + 5.0 * c * c)) < 0.02 * m
 
 
+KNOWN_GAP = ("H_xy comes out 14.98 +- 0.06 (inert) and 15.39 +- 0.33 (solitary squirming) "
+             "with every minimum-image pair; the pairwise far field changes H_xy by 1.0 "
+             "between cutoffs 6 and inf (docs/stress.md, benchmarks/results/"
+             "stress_accuracy.txt): not reproduced")
+
+
+@pytest.mark.xfail(reason=KNOWN_GAP, strict=True)
 @pytest.mark.parametrize("name, paper", [("inert_c0.1", 12.8), ("squirmer_sq1_beta5_c0.1", 12.5)])
 def test_shear_h_xy(name, paper):
     # Paper §3: H_xy averaged over t = 20...100 is 12.8 (inert) and 12.5 (Sq = 1, beta = 5;
-    # here with the solitary squirming model, no pair database). The paper's time-averaging
-    # error is about 0.1; ours is the block-average error of one seed. Agreement is asked
-    # within 3 combined standard errors plus 5 % for the model differences documented in
-    # docs/stress.md (pairwise R solved by LU; no pair squirming for the squirmers).
+    # here with the solitary squirming model, no pair database). Agreement: within 3
+    # combined standard errors (the paper's time-averaging error 0.1 and our block-average
+    # error of one seed).
     base = json.loads((ROOT / f"benchmarks/scenes/{name}.json").read_text())
     rec = Rheometer(squirmers.Scene.from_dict(base)).run(100.0, sample_every=5)
     m, e = analysis.block_average(rec.total[rec.t >= 20.0][:, 0, 1])
-    assert abs(m - paper) < 3 * math.hypot(e, 0.1) + 0.05 * paper
+    assert abs(m - paper) < 3 * math.hypot(e, 0.1)
