@@ -149,3 +149,12 @@ def test_indefinite_R_needs_lu():
     lu = static_rheology(sc, factorisation="lu")["eta_xy"]
     assert static_rheology(sc)["eta_xy"] == lu
     assert lu > 1.0
+
+
+def test_offset_is_the_engine_lees_edwards_offset():
+    # delta(t) = (shear rate L t) mod L in shear, 0 in still fluid and unbounded.
+    sc = squirmers.Scene(n=8, c=0.05, Sq=0.0)
+    ev = StressEvaluator(sc)
+    assert ev.offset(2.5) == pytest.approx(math.fmod(sc.side * 2.5, sc.side), abs=1e-12)
+    assert StressEvaluator(squirmers.Scene(n=8, c=0.05, Sq=math.inf)).offset(2.5) == 0.0
+    assert StressEvaluator(squirmers.Scene(n=1, domain="unbounded")).offset(2.5) == 0.0
