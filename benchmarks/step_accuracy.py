@@ -3,7 +3,7 @@ cost, on a dense scene with near contacts: the table the default step is chosen 
 
 Scene: the paper's c = 0.1 (N = 64), Sq = 1, beta = 5, J_sh = 1e-2, alpha2 = 1000, every
 pair interacting, from a random start with surface gaps >= 1e-3 (seed 1), run to t = T.
-Reference: Dormand-Prince at tol = 1e-11. Error: max over particles of |x - x_ref| (in a)
+Reference: Dormand-Prince at tol = 1e-10. Error: max over particles of |x - x_ref| (in a)
 and |e - e_ref| at t = T; cost: force-balance evaluations and seconds. A failed run (a step
 that would overlap, or step underflow) is listed as such.
 
@@ -21,7 +21,7 @@ import numpy as np
 
 from squirmers import Scene, Simulation, SimulationError
 
-T = 2.0
+T = 0.5
 
 
 def scene(**kw) -> Scene:
@@ -46,14 +46,14 @@ def main() -> None:
     model = next((ln.split(":", 1)[1].strip() for ln in model.splitlines()
                   if ln.startswith("Model name")), platform.processor())
     print(f"# machine: {platform.machine()}, {os.cpu_count()} cores, {model}; one thread")
-    ref, rsim, rsec, msg = run(scene(integrator="dopri5", tol=1e-11, dt=1e-3))
+    ref, rsim, rsec, msg = run(scene(integrator="dopri5", tol=1e-10, dt=1e-3))
     assert ref is not None, msg
     print(f"# scene: N = 64, c = 0.1, Sq = 1, beta = 5, J_sh = 1e-2, alpha2 = 1000, t = 0..{T}")
-    print(f"# reference: dopri5 tol 1e-11, {rsim.evaluations} evaluations, {rsec:.1f} s, "
+    print(f"# reference: dopri5 tol 1e-10, {rsim.evaluations} evaluations, {rsec:.1f} s, "
           f"smallest gap over the run {rsim.min_gap_seen:.3e}")
     print(f"{'scheme':>8} {'dt/tol':>9} {'evals':>7} {'seconds':>8} {'err x':>9} {'err e':>9} "
           f"{'min gap':>9}  note")
-    for dt in (1e-2, 5e-3, 2e-3, 1e-3, 5e-4, 2.5e-4):
+    for dt in (1e-2, 5e-3, 2.5e-3, 1.25e-3, 6.25e-4):
         st, sim, sec, msg = run(scene(integrator="ab4", dt=dt))
         if st is None:
             print(f"{'ab4':>8} {dt:9.1e} {sim.evaluations:7d} {sec:8.2f} {'-':>9} {'-':>9} "
@@ -63,7 +63,7 @@ def main() -> None:
         ee = np.abs(st.orientations - ref.orientations).max()
         print(f"{'ab4':>8} {dt:9.1e} {sim.evaluations:7d} {sec:8.2f} {ex:9.2e} {ee:9.2e} "
               f"{sim.min_gap_seen:9.2e}", flush=True)
-    for tol in (1e-4, 1e-5, 1e-6, 1e-7, 1e-8, 1e-9):
+    for tol in (1e-4, 1e-5, 1e-6, 1e-7, 1e-8):
         st, sim, sec, msg = run(scene(integrator="dopri5", tol=tol, dt=1e-3))
         if st is None:
             print(f"{'dopri5':>8} {tol:9.1e} {sim.evaluations:7d} {sec:8.2f} {'-':>9} {'-':>9} "

@@ -4,8 +4,8 @@ floor of the solve.
 
 Scene: the paper's (model.md §1, §10): c = 0.1, Sq = 1, beta = 5, J_sh = 1e-2,
 alpha2 = 1000, random start (surface gaps >= 0.01), AB4 with dt = 1e-3. Each case takes a
-few evaluations of the force balance on the random start (one AB4 step costs one
-evaluation); the table reports medians.
+few steps from the random start; the table reports medians of the cost per evaluation of
+the force balance (one AB4 step costs one evaluation after the RK4 start).
 
 Floor: a dense Cholesky of the 6N x 6N matrix costs (6N)^3/3 flops; at the single-core
 dense matrix-multiply rate measured here (numpy, one BLAS thread) that is the fastest any
@@ -42,26 +42,28 @@ def gemm_rate() -> float:
     return 2.0 * n**3 / best
 
 
-def per_evaluation(n: int, cutoff: float, solver: str, evaluations: int) -> dict:
-    """Median cost of one force-balance evaluation (what one AB4 step costs) on the random
-    start, after one warm-up evaluation (allocations, first sparse analysis)."""
+def per_evaluation(n: int, cutoff: float, solver: str, steps: int) -> dict:
+    """Median cost of one force-balance evaluation (what one AB4 step costs) over the first
+    steps of a run from the random start (the RK4 start: four evaluations per step, each at
+    a different state, so the iterative solver's warm start is exercised as in a run)."""
     scene = Scene(n=n, c=0.1, Sq=1.0, beta=5.0, J_sh=1e-2, alpha2=1000.0, seed=1,
                   cutoff=cutoff, solver=solver, dt=1e-3)
     sim = Simulation(scene)
+    rows = []
     try:
-        sim.velocities()
+        sim.velocities()  # warm-up: allocations, first sparse analysis
+        for _ in range(steps):
+            before = sim.timings()
+            t0 = time.perf_counter()
+            sim.advance(sim.state.t + scene.dt, 1)
+            wall = time.perf_counter() - t0
+            after = sim.timings()
+            calls = after["calls"] - before["calls"]
+            rows.append({k: (after[k] - before[k]) / calls
+                         for k in ("pairs", "assembly", "solve", "iterations", "indefinite")}
+                        | {"wall": wall / calls})
     except SimulationError as err:
         return {"failed": str(err)}
-    rows = []
-    for _ in range(evaluations):
-        before = sim.timings()
-        t0 = time.perf_counter()
-        sim.velocities()
-        wall = time.perf_counter() - t0
-        after = sim.timings()
-        rows.append({k: after[k] - before[k] for k in ("pairs", "assembly", "solve",
-                                                       "iterations", "indefinite")}
-                    | {"wall": wall})
     return {k: float(np.median([r[k] for r in rows])) for k in rows[0]}
 
 
@@ -72,16 +74,16 @@ def main() -> None:
     rate = gemm_rate()
     print(f"# machine: {platform.machine()}, {os.cpu_count()} cores, {model}; one thread")
     print(f"# single-core dense GEMM rate: {rate / 1e9:.1f} Gflop/s")
-    print("# per evaluation of the force balance (one solve), medians over steps; seconds")
+    print("# per evaluation of the force balance (one solve), medians over the first steps; seconds")
     print("# LU: solves where R was not positive definite (Cholesky failed, LU used)")
     print(f"{'N':>5} {'interactions':>14} {'solver':>9} {'search':>9} {'assembly':>9} "
           f"{'solve':>9} {'total':>9} {'CG its':>7} {'LU':>3} {'dense floor':>11}")
     cases = [
-        (64, np.inf, "dense", 20), (512, np.inf, "dense", 3),
-        (64, 4.0, "sparse", 20), (512, 4.0, "sparse", 5), (4096, 4.0, "sparse", 1),
-        (512, 4.0, "iterative", 5), (4096, 4.0, "iterative", 3),
-        (64, 2.2, "sparse", 20), (512, 2.2, "sparse", 10), (4096, 2.2, "sparse", 5),
-        (4096, 2.2, "iterative", 5), (4096, 3.0, "iterative", 5),
+        (64, np.inf, "dense", 5), (512, np.inf, "dense", 1),
+        (64, 4.0, "sparse", 5), (512, 4.0, "sparse", 2),
+        (512, 4.0, "iterative", 2), (4096, 4.0, "iterative", 2),
+        (64, 2.2, "sparse", 5), (512, 2.2, "sparse", 3), (4096, 2.2, "sparse", 2),
+        (4096, 2.2, "iterative", 2), (4096, 3.0, "iterative", 2),
     ]
     for n, cutoff, solver, evals in cases:
         floor = (6 * n) ** 3 / 3 / rate
@@ -92,7 +94,18 @@ def main() -> None:
             continue
         print(f"{n:>5} {label:>14} {solver:>9} {r['pairs']:9.2e} {r['assembly']:9.2e} "
               f"{r['solve']:9.2e} {r['wall']:9.2e} {r['iterations']:7.1f} "
-              f"{int(r['indefinite']):>3} {floor:11.2e}", flush=True)
+              f"{r['indefinite']:>3.1f} {floor:11.2e}", flush=True)
+    # N = 4096, cutoff 4a, sparse direct: R is indefinite here, so every evaluation is a
+    # sparse LU (about a minute): one evaluation, timed alone.
+    scene = Scene(n=4096, c=0.1, Sq=1.0, beta=5.0, J_sh=1e-2, seed=1, cutoff=4.0,
+                  solver="sparse")
+    sim = Simulation(scene)
+    t0 = time.perf_counter()
+    sim.velocities()
+    r = sim.timings()
+    print(f"{4096:>5} {'cutoff 4a':>14} {'sparse':>9} {r['pairs']:9.2e} {r['assembly']:9.2e} "
+          f"{r['solve']:9.2e} {time.perf_counter() - t0:9.2e} {0.0:7.1f} "
+          f"{float(r['indefinite']):>3.1f} {(6 * 4096) ** 3 / 3 / rate:11.2e}  (one evaluation)")
     n = 4096
     print(f"{n:>5} {'every pair':>14} {'dense':>9} {'(not run: R is 24576^2, 4.8 GB)':>41} "
           f"{(6 * n) ** 3 / 3 / rate:11.2e}")

@@ -5,6 +5,7 @@
 
 #include <cmath>
 
+#include "squirmers/assembly/default_resistance.hpp"
 #include "squirmers/dynamics/initial_state.hpp"
 #include "squirmers/dynamics/simulation.hpp"
 
@@ -18,7 +19,8 @@ namespace rs = assembly::rs;
 namespace {
 
 // Smooth stand-in pair functions with the isolated values at infinity and O(1/s³)
-// interactions: enough for identities that hold for any scalar functions.
+// interactions, for identities that hold for any scalar functions (the Batchelor–Green
+// relative velocity); every other test uses the real functions.
 assembly::ResistanceScalars smooth_functions(double s) {
   assembly::ResistanceScalars f{};
   for (int k : {rs::XA11, rs::YA11, rs::XC11, rs::YC11, rs::XM11, rs::YM11, rs::ZM11}) f[k] = 1.0;
@@ -41,7 +43,8 @@ Scene explicit_scene(const RowMatX3& x, const RowMatX3& e, double Sq, DomainType
   return s;
 }
 
-Simulation make(const Scene& s, assembly::ResistanceFunctions f = smooth_functions) {
+// The real tabulated inert functions unless a test says otherwise.
+Simulation make(const Scene& s, assembly::ResistanceFunctions f = assembly::default_resistance()) {
   return Simulation(s, std::move(f), std::make_shared<assembly::SolitarySquirming>());
 }
 
@@ -70,7 +73,7 @@ TEST(Pairs, RelativeVelocityIsBatchelorGreen) {
     x.row(0) = Vec3(0.3, -0.2, 0.1).transpose();
     x.row(1) = x.row(0) + s * d.transpose();
     e << 1, 0, 0, 0, 1, 0;
-    Simulation sim = make(explicit_scene(x, e, 0.0, DomainType::Unbounded));
+    Simulation sim = make(explicit_scene(x, e, 0.0, DomainType::Unbounded), smooth_functions);
     RowMatX3 U, W;
     sim.velocities(U, W);
     double A, B;
