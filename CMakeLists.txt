@@ -29,6 +29,10 @@ target_link_libraries(squirmers_core PUBLIC Eigen3::Eigen)
 target_compile_options(squirmers_core PRIVATE -Wall -Wextra)
 find_package(Threads REQUIRED)
 target_link_libraries(squirmers_core PUBLIC Threads::Threads)
+find_package(OpenMP)  # BEM assembly and Eigen's LU use both cores when available
+if(OpenMP_CXX_FOUND)
+  target_link_libraries(squirmers_core PUBLIC OpenMP::OpenMP_CXX)
+endif()
 
 if(SQUIRMERS_PYTHON)
   find_package(Python 3.9 REQUIRED COMPONENTS Interpreter Development.Module)

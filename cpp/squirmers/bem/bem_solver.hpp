@@ -1,0 +1,87 @@
+// Stokes boundary element solver for one sphere or two equal spheres (radius a = 1,
+// viscosity μ = 1), squirming.md §4.
+//
+// Direct (single + double layer) formulation for the exterior flow, collocated at the
+// nodes of curved quadratic elements (element.hpp). For x0 on a surface, with the traction
+// f = σ·n (n out of the sphere, into the fluid) unknown and the surface velocity u given,
+//     ½ u(x0) = −(1/8π) ∫ G(x0, x)·f(x) dS + (1/8π) PV∫ u(x)·K(x0, x) dS      (all surfaces)
+// With PV∫_own K dS = −4π I and ∫_other K dS = 0 (x0 outside) the double layer is
+// singularity-subtracted, giving the collocation system
+//     Σ_j S_ij f_j = Σ_j D_ij u_j − 8π u_i,   D_ii includes −∫_all K(x_i, x) dS.
+// f ∝ n on one sphere is a null vector of the single layer; the rank-one deflation
+// S_ij += n_i w_j n_jᵀ (w_j = ∫ N_j dS) selects the solution with ∫ n·f dS = 0 on each
+// sphere (it changes no force, torque or traceless stresslet).
+//
+// Two spheres: sphere 2's mesh is the mirror image of sphere 1's through the mid-plane
+// (M = I − 2ddᵀ), so with g2 = M f2 the system is [[A, C], [C, A]] and splits into
+// (A ± C)(f1 ± g2) = r1 ± M r2: two half-size LU factorisations, one-quarter of the work of
+// the full system; only sphere 1's rows are assembled. Any pair of centres is allowed.
+//
+// One factorisation serves any number of right-hand sides (solve()).
+#pragma once
+
+#include <Eigen/LU>
+#include <memory>
+#include <vector>
+
+#include "squirmers/bem/element_integrals.hpp"
+#include "squirmers/bem/sphere_mesh.hpp"
+
+namespace squirmers::bem {
+
+// Force, torque and stresslet (paper eq. 1.3) of one sphere, moments about its centre,
+// in units μ = a = 1 times the velocity scale of the boundary data.
+struct Moments {
+  core::Vec3 force = core::Vec3::Zero();   // ∫ f dS
+  core::Vec3 torque = core::Vec3::Zero();  // ∫ (x − c) × f dS
+  core::Mat3 stresslet = core::Mat3::Zero();           // traction part + velocity part
+  core::Mat3 stresslet_traction = core::Mat3::Zero();  // ∫ ½[(x−c)f + f(x−c)] − ⅓(x−c)·f I
+  core::Mat3 stresslet_velocity = core::Mat3::Zero();  // −∫ (u n + n u) dS
+};
+
+struct Solution {
+  std::vector<core::RowMatX3> traction;  // per sphere, (N, 3) nodal tractions f = σ·n
+  std::vector<Moments> moments;          // per sphere
+};
+
+class BemSolver {
+ public:
+  // One sphere of radius 1 at `centre`, uniform mesh of the given level (sphere_mesh.hpp).
+  BemSolver(int level, const core::Vec3& centre, const QuadratureSettings& q = {});
+  // Two spheres of radius 1 at c1, c2 (gap |c2 − c1| − 2 > 0); sphere 1's mesh is graded
+  // towards sphere 2 with `grading`, sphere 2's is its mirror image.
+  BemSolver(int level, const core::Vec3& c1, const core::Vec3& c2, const Grading& grading,
+            const QuadratureSettings& q = {});
+  ~BemSolver();
+  BemSolver(BemSolver&&) noexcept;
+
+  int num_spheres() const { return static_cast<int>(meshes_.size()); }
+  const SphereMesh& mesh(int alpha) const;
+  int num_nodes() const { return meshes_[0].num_nodes(); }       // per sphere
+  int num_unknowns() const { return 3 * num_nodes() * num_spheres(); }
+  double assembly_seconds() const { return t_assembly_; }
+  double factor_seconds() const { return t_factor_; }
+  // Bytes held by the assembled and factorised matrices.
+  double matrix_bytes() const;
+
+  // Surface velocities u[α], (N, 3) per sphere at the mesh nodes; returns tractions and
+  // moments. The velocity is interpolated quadratically between nodes.
+  Solution solve(const std::vector<core::RowMatX3>& u) const;
+
+  // Moments of sphere α from nodal traction and velocity (N, 3).
+  Moments moments(int alpha, const core::RowMatX3& f, const core::RowMatX3& u) const;
+
+ private:
+  void assemble(const QuadratureSettings& q);
+  std::vector<SphereMesh> meshes_;
+  core::Mat3 mirror_ = core::Mat3::Identity();
+  // Per sphere: w_j = ∫ N_j dS (N) and wx_j = ∫ N_j (x − c) dS (N, 3).
+  std::vector<Eigen::VectorXd> w_;
+  std::vector<core::RowMatX3> wx_;
+  Eigen::MatrixXd d11_, de_;  // double layer: own block, partner block times M (3N × 3N)
+  Eigen::MatrixXd sp_, sm_;   // single layer A + C and A − C, factorised in place
+  std::unique_ptr<Eigen::PartialPivLU<Eigen::Ref<Eigen::MatrixXd>>> lup_, lum_;
+  double t_assembly_ = 0.0, t_factor_ = 0.0;
+};
+
+}  // namespace squirmers::bem
