@@ -7,8 +7,11 @@
 
 namespace py = pybind11;
 
+void bind_bem(py::module_& m);
+
 PYBIND11_MODULE(_core, m) {
   m.doc() = "squirmers C++ core (see ARCHITECTURE.md)";
   py::register_exception<squirmers::core::SimulationError>(m, "SimulationError",
                                                            PyExc_RuntimeError);
+  bind_bem(m);
 }

@@ -22,9 +22,6 @@ void require_centre(const char* name, const Vec3& c) {
   for (int k = 0; k < 3; ++k) core::require_finite(name, c[k]);
 }
 
-// (N, 3) ↔ 3N vector (node-major, components fastest), no copy.
-Eigen::Map<const Eigen::VectorXd> flat(const RowMatX3& a) { return {a.data(), a.size()}; }
-
 }  // namespace
 
 BemSolver::BemSolver(int level, const Vec3& centre, const QuadratureSettings& q) {
@@ -149,43 +146,54 @@ void BemSolver::assemble(const QuadratureSettings& q) {
   t_factor_ = seconds_since(t1);
 }
 
-Solution BemSolver::solve(const std::vector<RowMatX3>& u) const {
-  if (static_cast<int>(u.size()) != num_spheres())
-    throw std::invalid_argument(core::concat("u must hold one (N, 3) array per sphere (",
-                                             num_spheres(), "), got ", u.size()));
-  const int n = num_nodes();
-  for (const auto& ua : u) {
-    if (ua.rows() != n)
-      throw std::invalid_argument(
-          core::concat("u: each array must have shape (", n, ", 3), got (", ua.rows(), ", 3)"));
-    if (!ua.allFinite()) throw std::invalid_argument("u must be finite");
-  }
+void BemSolver::check_velocity(const char* name, const core::ConstMapX3& u) const {
+  if (u.rows() != num_nodes())
+    throw std::invalid_argument(core::concat(name, " must have shape (", num_nodes(),
+                                             ", 3) (one row per mesh node), got (", u.rows(), ", 3)"));
+  if (!u.allFinite()) throw std::invalid_argument(core::concat(name, " must be finite"));
+}
+
+Solution BemSolver::solve(core::ConstMapX3 u1) const {
+  if (num_spheres() != 1)
+    throw std::invalid_argument("solve: a two-sphere solver needs the velocities of both spheres");
+  check_velocity("u1", u1);
   const double eightpi = 8.0 * std::acos(-1.0);
+  const Eigen::Map<const Eigen::VectorXd> v1(u1.data(), u1.size());
+  const Eigen::VectorXd r = d11_ * v1 - eightpi * v1;
+  RowMatX3 f(num_nodes(), 3);
+  Eigen::Map<Eigen::VectorXd>(f.data(), f.size()) = lup_->solve(r);
   Solution sol;
-  if (num_spheres() == 1) {
-    const Eigen::VectorXd r = d11_ * flat(u[0]) - eightpi * flat(u[0]);
-    RowMatX3 f(n, 3);
-    Eigen::Map<Eigen::VectorXd>(f.data(), f.size()) = lup_->solve(r);
-    sol.moments.push_back(moments(0, f, u[0]));
-    sol.traction.push_back(std::move(f));
-    return sol;
-  }
-  const RowMatX3 u2m = u[1] * mirror_;  // ũ2 = M u2 per node (M symmetric)
-  const Eigen::VectorXd r1 = d11_ * flat(u[0]) + de_ * flat(u2m) - eightpi * flat(u[0]);
-  const Eigen::VectorXd r2 = de_ * flat(u[0]) + d11_ * flat(u2m) - eightpi * flat(u2m);
+  sol.moments.push_back(moments(0, f, u1));
+  sol.traction.push_back(std::move(f));
+  return sol;
+}
+
+Solution BemSolver::solve(core::ConstMapX3 u1, core::ConstMapX3 u2) const {
+  if (num_spheres() != 2)
+    throw std::invalid_argument("solve: a one-sphere solver takes one velocity array");
+  check_velocity("u1", u1);
+  check_velocity("u2", u2);
+  const int n = num_nodes();
+  const double eightpi = 8.0 * std::acos(-1.0);
+  const RowMatX3 u2m = u2 * mirror_;  // ũ2 = M u2 per node (M symmetric)
+  const Eigen::Map<const Eigen::VectorXd> v1(u1.data(), u1.size()), v2(u2m.data(), u2m.size());
+  // r1 = D11 u1 + (D12 M) ũ2 − 8π u1 and M r2 = (D12 M) u1 + D11 ũ2 − 8π ũ2.
+  const Eigen::VectorXd r1 = d11_ * v1 + de_ * v2 - eightpi * v1;
+  const Eigen::VectorXd r2 = de_ * v1 + d11_ * v2 - eightpi * v2;
   const Eigen::VectorXd p = lup_->solve(r1 + r2), m = lum_->solve(r1 - r2);
   RowMatX3 f1(n, 3), g2(n, 3);
   Eigen::Map<Eigen::VectorXd>(f1.data(), f1.size()) = 0.5 * (p + m);
   Eigen::Map<Eigen::VectorXd>(g2.data(), g2.size()) = 0.5 * (p - m);
   RowMatX3 f2 = g2 * mirror_;
-  sol.moments.push_back(moments(0, f1, u[0]));
-  sol.moments.push_back(moments(1, f2, u[1]));
+  Solution sol;
+  sol.moments.push_back(moments(0, f1, u1));
+  sol.moments.push_back(moments(1, f2, u2));
   sol.traction.push_back(std::move(f1));
   sol.traction.push_back(std::move(f2));
   return sol;
 }
 
-Moments BemSolver::moments(int alpha, const RowMatX3& f, const RowMatX3& u) const {
+Moments BemSolver::moments(int alpha, const RowMatX3& f, core::ConstMapX3 u) const {
   const auto& w = w_[alpha];
   const auto& wx = wx_[alpha];
   Moments mo;

@@ -64,14 +64,22 @@ class BemSolver {
   // Bytes held by the assembled and factorised matrices.
   double matrix_bytes() const;
 
-  // Surface velocities u[α], (N, 3) per sphere at the mesh nodes; returns tractions and
-  // moments. The velocity is interpolated quadratically between nodes.
-  Solution solve(const std::vector<core::RowMatX3>& u) const;
+  // Surface velocities at the mesh nodes, (N, 3) per sphere (one argument for a one-sphere
+  // solver, two for a pair); returns tractions and moments. The velocity is interpolated
+  // quadratically between nodes, like the traction.
+  Solution solve(core::ConstMapX3 u1) const;
+  Solution solve(core::ConstMapX3 u1, core::ConstMapX3 u2) const;
+  Solution solve(const core::RowMatX3& u1) const { return solve(cmap(u1)); }
+  Solution solve(const core::RowMatX3& u1, const core::RowMatX3& u2) const {
+    return solve(cmap(u1), cmap(u2));
+  }
 
-  // Moments of sphere α from nodal traction and velocity (N, 3).
-  Moments moments(int alpha, const core::RowMatX3& f, const core::RowMatX3& u) const;
+  // Moments of sphere α from nodal traction f and velocity u, (N, 3) each.
+  Moments moments(int alpha, const core::RowMatX3& f, core::ConstMapX3 u) const;
 
  private:
+  static core::ConstMapX3 cmap(const core::RowMatX3& a) { return {a.data(), a.rows(), 3}; }
+  void check_velocity(const char* name, const core::ConstMapX3& u) const;
   void assemble(const QuadratureSettings& q);
   std::vector<SphereMesh> meshes_;
   core::Mat3 mirror_ = core::Mat3::Identity();

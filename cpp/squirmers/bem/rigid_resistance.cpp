@@ -27,7 +27,7 @@ std::array<double, 22> rigid_resistance(const BemSolver& s) {
   const Vec3 t2 = d.cross(t);
   const Vec3 w = t.cross(d);
   const RowMatX3 zero = RowMatX3::Zero(m1.num_nodes(), 3);
-  auto run = [&](const RowMatX3& u1) { return s.solve({u1, zero}).moments; };
+  auto run = [&](const RowMatX3& u1) { return s.solve(u1, zero).moments; };
   auto ddot = [](const Mat3& a, const Mat3& b) { return (a.array() * b.array()).sum(); };
   const Mat3 Q = d * d.transpose() - Mat3::Identity() / 3.0;    // Q:Q = 2/3
   const Mat3 Edt = d * t.transpose() + t * d.transpose();        // Edt:Edt = 2

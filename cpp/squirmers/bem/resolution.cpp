@@ -1,0 +1,28 @@
+#include "squirmers/bem/resolution.hpp"
+
+#include <cmath>
+
+#include "squirmers/core/errors.hpp"
+
+namespace squirmers::bem {
+
+Grading default_grading(double gap) {
+  core::require_greater("gap", gap, 0.0);
+  Grading g;
+  if (gap >= kUngradedGap) return g;  // delta = 0: uniform mesh
+  g.delta = kGradingFactor * std::sqrt(gap);
+  g.width = kGradingWidth;
+  return g;
+}
+
+int required_level(double gap) {
+  core::require_in("gap", gap, kMinGap, 1e300);
+  // Measured (docs/bem.md, bem_two_sphere.txt): level 4 meets the target for ε ≥ 0.05,
+  // level 6 down to ε = 0.01; below, the graded region needs proportionally more levels
+  // (one more level per factor ~2 in ε, extrapolated).
+  if (gap >= 0.05) return 4;
+  if (gap >= 0.01) return 6;
+  return 6 + static_cast<int>(std::ceil(std::log2(0.01 / gap)));
+}
+
+}  // namespace squirmers::bem
