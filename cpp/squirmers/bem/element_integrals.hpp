@@ -6,11 +6,15 @@
 //
 // Quadrature (docs/bem.md gives the measured accuracy):
 //   singular (x0 is node `local` of the element): the reference triangle is split at x0 and
-//     each piece is integrated with the Duffy rule (n_duffy²), which cancels the 1/ρ of G
+//     each piece is integrated with the Duffy rule (n_duffy² = 144 points; the angular
+//     integrand has complex poles at distance ~½ of the piece, Gauss error ~ 2.4^(−2n) =
+//     7e-10 for n = 12, test_bem.cpp), which cancels the 1/ρ of G
 //     and of K (on a sphere r·n = ρ²/2, so K = −3 r rᵀ/ρ³ is only weakly singular);
 //   otherwise: with R = dist(x0, piece)/size(piece), the collapsed Gauss rule of order
-//     3 (R ≥ 10), 4 (R ≥ 5) or 6 (R ≥ 2.5); closer pieces are split into four, recursively
-//     (adaptive subdivision for the near-singular case, e.g. across a narrow gap).
+//     3 (R ≥ 6), 4 (R ≥ 3) or 6 (R ≥ 1.5); closer pieces are split into four, recursively
+//     (adaptive subdivision for the near-singular case, e.g. across a narrow gap). Gauss
+//     error for a 1/ρ kernel ~ (4R)^(−2n): ≤ 5e-9 at each tier's lower limit; measured effect
+//     on the resistance functions ≤ 3e-6 against tiers twice as strict (docs/bem.md).
 #pragma once
 
 #include <array>
@@ -20,10 +24,10 @@
 namespace squirmers::bem {
 
 struct QuadratureSettings {
-  int n_duffy = 8;        // Gauss points per direction in each Duffy piece
-  double r_far = 10.0;    // R above which the order-3 rule is used
-  double r_mid = 5.0;     // R above which the order-4 rule is used
-  double r_near = 2.5;    // R above which the order-6 rule is used (below: subdivide)
+  int n_duffy = 12;       // Gauss points per direction in each Duffy piece
+  double r_far = 6.0;     // R above which the order-3 rule is used
+  double r_mid = 3.0;     // R above which the order-4 rule is used
+  double r_near = 1.5;    // R above which the order-6 rule is used (below: subdivide)
   int max_depth = 16;     // subdivision depth limit (then the order-6 rule is used)
 };
 
