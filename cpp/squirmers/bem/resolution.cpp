@@ -20,9 +20,11 @@ int required_level(double gap) {
   // Measured (docs/bem.md, bem_two_sphere.txt): level 4 meets the target for ε ≥ 0.05,
   // level 6 down to ε = 0.01; below, the graded region needs proportionally more levels
   // (one more level per factor ~2 in ε, extrapolated).
-  if (gap >= 0.05) return 4;
-  if (gap >= 0.01) return 6;
-  return 6 + static_cast<int>(std::ceil(std::log2(0.01 / gap)));
+  // The factor (1 + 1e-9) keeps s = 2.01 (gap 0.00999999999999979 in binary) in its band.
+  const double g = gap * (1.0 + 1e-9);
+  if (g >= 0.05) return 4;
+  if (g >= 0.01) return 6;
+  return 6 + static_cast<int>(std::ceil(std::log2(0.01 / g)));
 }
 
 }  // namespace squirmers::bem

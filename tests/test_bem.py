@@ -1,0 +1,127 @@
+"""squirmers.bem: exact single-sphere results, two-sphere resistance functions, squirming.
+
+Tolerances are the discretisation errors measured at the level used
+(benchmarks/results/bem_convergence.txt and bem_two_sphere.txt) with a margin of about 3;
+the mistakes these tests catch are O(1) (a sign, the 40 % velocity term of the stresslet,
+a normalisation).
+"""
+
+import numpy as np
+import pytest
+
+from squirmers import bem
+
+PI = np.pi
+
+
+@pytest.fixture(scope="module")
+def one():
+    # Level 2: 162 nodes, 486 unknowns.
+    return bem.OneSphere(level=2, centre=(0.3, -0.2, 0.1))
+
+
+def rel(a, b):
+    return np.linalg.norm(np.asarray(a) - np.asarray(b)) / np.linalg.norm(b)
+
+
+def test_translation_rotation_strain(one):
+    U, W = np.array([1.0, 0.5, -0.3]), np.array([0.2, 1.0, 0.4])
+    # Rigid translation is reproduced to the quadrature error (7e-8 measured).
+    assert rel(one.solve(one.rigid_velocity(0, U=U)).force, -6 * PI * U) < 3e-7
+    # Level 2: 3.7e-4 measured for rotation and strain.
+    assert rel(one.solve(one.rigid_velocity(0, Omega=W)).torque, -8 * PI * W) < 1.2e-3
+    E = np.array([[1.0, 0.3, 0.0], [0.3, -0.4, 0.2], [0.0, 0.2, -0.6]])
+    r = one.solve(one.linear_velocity(0, -E))  # sphere held fixed in the strain E
+    assert rel(r.stresslet, 20 * PI / 3 * E) < 1.2e-3
+
+
+def test_held_squirmer_force_torque_and_stresslet_split(one):
+    e = np.array([1.0, 2.0, -0.5]) / np.linalg.norm([1.0, 2.0, -0.5])
+    r = one.solve(one.squirmer_slip(0, e, B1=1.0, B2=0.0))
+    assert rel(r.force, 4 * PI * e) < 1.5e-5  # measured 4e-6
+    assert np.linalg.norm(r.torque) < 1e-6  # zero by symmetry; 1e-8 measured
+    B2 = 2.0
+    r = one.solve(one.squirmer_slip(0, e, B1=0.0, B2=B2))
+    Q = np.outer(e, e) - np.eye(3) / 3
+    scale = np.linalg.norm(4 * PI * B2 * Q)
+    # Total 4πB2 E; traction part 12π/5, velocity part 8π/5 (model.md §2); 3.8e-4 measured.
+    assert np.linalg.norm(r.stresslet - 4 * PI * B2 * Q) / scale < 1.2e-3
+    assert np.linalg.norm(r.stresslet_traction - 12 * PI / 5 * B2 * Q) / scale < 3e-4
+    assert np.linalg.norm(r.stresslet_velocity - 8 * PI / 5 * B2 * Q) / scale < 9e-4
+
+
+# resistance.md §5, s = 4.
+REF_S4 = dict(
+    XA11=1.16947, XA12=-0.4272119, YA11=1.043303, YA12=-0.2044769, YB11=-0.02033142,
+    YB12=0.09815228, XC11=1.000296, XC12=-0.0156307, YC11=1.004226, YC12=0.008458023,
+    XG11=0.1100275, XG12=-0.2553918, YG11=0.00356419, YG12=-0.008485503,
+    YH11=-0.0003312398, YH12=0.01970061, XM11=1.020603, XM12=0.07424879, YM11=1.002536,
+    YM12=-0.03135616, ZM11=1.00005, ZM12=-0.001953046,
+)
+
+
+@pytest.fixture(scope="module")
+def pair4():
+    # s = 4, level 4 (642 nodes per sphere), an oblique line of centres.
+    return bem.TwoSpheres(4.0, level=4, direction=(1.0, -2.0, 0.5), centre1=(0.2, 0.0, -1.0))
+
+
+def test_resistance_functions_at_s4(pair4):
+    r = pair4.resistance()
+    assert list(r) == list(bem.RESISTANCE_NAMES)
+    for name, ref in REF_S4.items():
+        # Level 4 at s = 4: measured relative error <= 1e-4 above 1e-2, absolute <= 1e-6
+        # below (bem_two_sphere.txt); the table has 7 digits. Bounds x3-5.
+        assert r[name] == pytest.approx(ref, rel=5e-4, abs=5e-6), name
+
+
+def test_squirming_reduction_linear_in_orientation(pair4):
+    # squirming.md §4: a solve with a random orientation equals the reconstruction from the
+    # e = d and e ⊥ d solutions (mode 1) and from the E types (mode 2), by linearity and
+    # the rotational symmetry of the pair about d. The mesh is not exactly axisymmetric, so
+    # equality holds to the discretisation error (measured 1e-5 relative); bound 2e-4.
+    d = pair4.d
+    t1 = np.cross(d, [0.0, 0.0, 1.0])
+    t1 /= np.linalg.norm(t1)
+    t2 = np.cross(d, t1)
+    rng = np.random.default_rng(7)
+    e = rng.normal(size=3)
+    e /= np.linalg.norm(e)
+    ra = pair4.squirming(e, B1=1.0)
+    parts = [pair4.squirming(v, B1=1.0) for v in (d, t1, t2)]
+    coef = [e @ d, e @ t1, e @ t2]
+    for alpha in (0, 1):
+        F = sum(c * p[alpha].force for c, p in zip(coef, parts))
+        L = sum(c * p[alpha].torque for c, p in zip(coef, parts))
+        S = sum(c * p[alpha].stresslet for c, p in zip(coef, parts))
+        assert rel(ra[alpha].force, F) < 2e-4
+        assert np.linalg.norm(ra[alpha].torque - L) < 2e-4 * np.linalg.norm(ra[0].force)
+        assert np.linalg.norm(ra[alpha].stresslet - S) < 2e-4 * np.linalg.norm(ra[0].force)
+    # Far from contact the held squirmer's force tends to 4πB1 e: at s = 4 the partner
+    # changes it by O(1/s^2)... only its sign and size are checked here (within 30 %).
+    assert ra[0].force @ e == pytest.approx(4 * PI, rel=0.3)
+
+
+def test_stimson_jeffery_pair_moving_together(pair4):
+    # Both spheres translating along d with U: F = -6π (XA11 + XA12) U on each.
+    u1 = pair4.rigid_velocity(0, U=pair4.d)
+    u2 = pair4.rigid_velocity(1, U=pair4.d)
+    r1, r2 = pair4.solve(u1, u2)
+    drag = -(r1.force @ pair4.d) / (6 * PI)
+    assert drag == pytest.approx(REF_S4["XA11"] + REF_S4["XA12"], rel=5e-4)
+    assert r2.force @ pair4.d == pytest.approx(r1.force @ pair4.d, rel=1e-10)
+
+
+def test_coarse_mesh_refused_with_the_level_needed():
+    need = bem.required_level(0.01)
+    with pytest.raises(ValueError, match=f"level >= {need}"):
+        bem.TwoSpheres(2.01, level=need - 1)
+    with pytest.raises(ValueError, match="gap"):
+        bem.TwoSpheres(2.0)
+    with pytest.raises(ValueError):
+        bem.OneSphere(level=0)
+
+
+def test_bad_velocity_shape(one):
+    with pytest.raises(ValueError, match="shape"):
+        one.solve(np.zeros((5, 3)))
