@@ -26,7 +26,7 @@ from squirmers import bem
 HERE = Path(__file__).parent
 RAW = HERE / "results" / "bem_two_sphere_raw.json"
 SEPARATIONS = [2.01, 2.05, 2.1, 2.5, 3.0, 4.0, 6.0]
-LEVELS = [4, 6, 8]
+LEVELS = [4, 5, 6, 8]
 NAMES = bem.RESISTANCE_NAMES
 
 # resistance.md §5 (7 digits).
@@ -77,18 +77,21 @@ def compute():
 
 
 def reference(s):
+    """(values, uncertainty or None, source)."""
     if s in TABLE:
-        return np.array(TABLE[s]), "resistance.md §5 table"
+        return np.array(TABLE[s]), None, "resistance.md §5 table (7 digits)"
     try:
         from squirmers import resistance  # noqa: PLC0415
 
         v = resistance.scalars(s, exact=True)
-        return np.array([v[n] for n in NAMES]), "squirmers.resistance exact"
+        return np.array([v[n] for n in NAMES]), None, "squirmers.resistance exact"
     except (ImportError, AttributeError):
         sys.path.insert(0, str(HERE))
         import jeffrey_onishi  # noqa: PLC0415
 
-        return np.array(jeffrey_onishi.all_s(s)), "Jeffrey-Onishi all-s forms (jeffrey_onishi.py)"
+        return (np.array(jeffrey_onishi.all_s(s)), jeffrey_onishi.uncertainty(s),
+                "Jeffrey-Onishi all-s forms, 150 terms (jeffrey_onishi.py); "
+                "column 'ref_unc' = its spread over 90/120/150 terms")
 
 
 def tabulate(raw):
@@ -102,14 +105,17 @@ def tabulate(raw):
         "# worst = max relative error over the functions with |ref| >= 1e-2",
     ]
     for s in SEPARATIONS:
-        ref, src = reference(s)
+        ref, unc, src = reference(s)
         out.append(f"\n## s = {s} (gap {s - 2:g}); reference: {src}")
         levels = [lv for lv in LEVELS if key(s, lv) in raw]
-        hdr = f"{'name':>6} {'reference':>14} " + " ".join(f"{'L' + str(lv):>11}" for lv in levels)
+        hdr = f"{'name':>6} {'reference':>14} {'ref_unc':>8} " + " ".join(
+            f"{'L' + str(lv):>11}" for lv in levels)
         out.append(hdr)
         worst = {lv: 0.0 for lv in levels}
         for i, n in enumerate(NAMES):
-            row = f"{n:>6} {ref[i]:>14.7g} "
+            u = "" if unc is None else (f"{unc[i] / abs(ref[i]):.1e}" if abs(ref[i]) >= 1e-2
+                                        else f"{unc[i]:.0e}a")
+            row = f"{n:>6} {ref[i]:>14.7g} {u:>8} "
             for lv in levels:
                 v = raw[key(s, lv)]["values"][i]
                 if abs(ref[i]) >= 1e-2:
@@ -119,14 +125,15 @@ def tabulate(raw):
                 else:
                     row += f" {v - ref[i]:>10.2e}a"
             out.append(row)
-        out.append(f"{'worst':>6} {'':>14} " + " ".join(f"{worst[lv]:>11.2e}" for lv in levels))
-        out.append(f"{'N':>6} {'':>14} " + " ".join(
+        pad = f"{'':>14} {'':>8} "
+        out.append(f"{'worst':>6} {pad}" + " ".join(f"{worst[lv]:>11.2e}" for lv in levels))
+        out.append(f"{'N':>6} {pad}" + " ".join(
             f"{raw[key(s, lv)]['unknowns']:>11d}" for lv in levels))
-        out.append(f"{'asm s':>6} {'':>14} " + " ".join(
+        out.append(f"{'asm s':>6} {pad}" + " ".join(
             f"{raw[key(s, lv)]['assembly_s']:>11.2f}" for lv in levels))
-        out.append(f"{'LU s':>6} {'':>14} " + " ".join(
+        out.append(f"{'LU s':>6} {pad}" + " ".join(
             f"{raw[key(s, lv)]['factor_s']:>11.2f}" for lv in levels))
-        out.append(f"{'MB':>6} {'':>14} " + " ".join(
+        out.append(f"{'MB':>6} {pad}" + " ".join(
             f"{raw[key(s, lv)]['matrix_mb']:>11.0f}" for lv in levels))
     text = "\n".join(out) + "\n"
     (HERE / "results" / "bem_two_sphere.txt").write_text(text)

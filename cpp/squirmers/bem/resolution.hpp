@@ -10,8 +10,8 @@ namespace squirmers::bem {
 // Default level (icosahedron edge divisions) of the two-sphere solver and of one sphere.
 constexpr int kDefaultPairLevel = 6;
 constexpr int kDefaultSingleLevel = 6;
-// Smallest gap the solver accepts (the quadrature and grading were measured down to here).
-constexpr double kMinGap = 1e-3;
+// Smallest gap the solver accepts (the grading and quadrature were measured down to here).
+constexpr double kMinGap = 5e-3;
 
 // Grading towards the partner: δ = 0.5 √ε, width 2 (element size ∝ √(δ² + chord²) near
 // the contact point, docs/bem.md); no grading for ε ≥ kUngradedGap.

@@ -1,0 +1,75 @@
+"""Stimson–Jeffery: two equal spheres translating together along their line of centres.
+
+Each feels the drag λ·6πμaU with λ = XA11 + XA12 (resistance.md §1), 0.6450 at contact
+(Stimson & Jeffery 1926). For each gap the BEM λ at the default and a finer level, the
+reference λ from the Jeffrey–Onishi all-s forms (benchmarks/jeffrey_onishi.py) and the
+extrapolation of the BEM values to ε → 0 by a least-squares fit λ = a + b ε ln ε + c ε over
+the smallest gaps. Writes results/bem_stimson_jeffery.txt.
+
+    OMP_NUM_THREADS=1 python benchmarks/bem_stimson_jeffery.py
+"""
+
+import os
+import platform
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import numpy as np
+
+from squirmers import bem
+
+HERE = Path(__file__).parent
+GAPS = [0.5, 0.2, 0.1, 0.05, 0.02, 0.01, 0.005]
+sys.path.insert(0, str(HERE))
+
+
+def reference(s):
+    try:
+        from squirmers import resistance  # noqa: PLC0415
+
+        v = resistance.scalars(s, exact=True)
+        return v["XA11"] + v["XA12"]
+    except (ImportError, AttributeError):
+        import jeffrey_onishi  # noqa: PLC0415
+
+        v = jeffrey_onishi.all_s(s)
+        return v[0] + v[1]
+
+
+def main():
+    cpu = subprocess.run(["lscpu"], capture_output=True, text=True).stdout
+    model = next((ln.split(":", 1)[1].strip() for ln in cpu.splitlines() if "Model name" in ln), "?")
+    lines = ["# Stimson–Jeffery drag ratio λ = -F·d/(6πU), both spheres moving with U d "
+             "(benchmarks/bem_stimson_jeffery.py)",
+             f"# machine: {platform.machine()}, {os.cpu_count()} cores, {model}; "
+             f"OMP_NUM_THREADS={os.environ.get('OMP_NUM_THREADS', 'unset')}",
+             f"{'gap':>7} {'level':>5} {'lambda_BEM':>12} {'XA11+XA12':>12} {'rel.err':>9} {'sec':>6}"]
+    best = {}
+    for gap in GAPS:
+        ref = reference(2.0 + gap)
+        # The default level and level 8 (the finest affordable: 4 × 0.6 GB of matrices).
+        for level in sorted({max(bem.DEFAULT_PAIR_LEVEL, bem.required_level(gap)), 8}):
+            t0 = time.perf_counter()
+            p = bem.TwoSpheres(2.0 + gap, level=level)
+            r1, r2 = p.solve(p.rigid_velocity(0, U=p.d), p.rigid_velocity(1, U=p.d))
+            lam = -(r1.force @ p.d) / (6 * np.pi)
+            best[gap] = lam
+            lines.append(f"{gap:>7g} {level:>5d} {lam:>12.7f} {ref:>12.7f} {(lam - ref) / ref:>9.1e}"
+                         f" {time.perf_counter() - t0:>6.1f}")
+            print(lines[-1], flush=True)
+            del p
+    g = np.array(GAPS[-4:])
+    lam = np.array([best[x] for x in GAPS[-4:]])
+    A = np.stack([np.ones_like(g), g * np.log(g), g], axis=1)
+    coef = np.linalg.lstsq(A, lam, rcond=None)[0]
+    lines.append(f"\n# fit over gaps {GAPS[-4:]} (finest level): lambda(0) = {coef[0]:.5f} "
+                 f"(Stimson & Jeffery 1926: 0.6450); b = {coef[1]:.4f}, c = {coef[2]:.4f}")
+    text = "\n".join(lines) + "\n"
+    (HERE / "results" / "bem_stimson_jeffery.txt").write_text(text)
+    print(text)
+
+
+if __name__ == "__main__":
+    main()
