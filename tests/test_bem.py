@@ -75,31 +75,55 @@ def test_resistance_functions_at_s4(pair4):
         assert r[name] == pytest.approx(ref, rel=5e-4, abs=5e-6), name
 
 
-def test_squirming_reduction_linear_in_orientation(pair4):
-    # squirming.md §4: a solve with a random orientation equals the reconstruction from the
-    # e = d and e ⊥ d solutions (mode 1) and from the E types (mode 2), by linearity and
-    # the rotational symmetry of the pair about d. The mesh is not exactly axisymmetric, so
-    # equality holds to the discretisation error (measured 1e-5 relative); bound 2e-4.
+def _mode2(pair, E):
+    """Sphere 1 with the mode-2 slip -P.E.r (B2 = 1, any traceless E), sphere 2 inert."""
+    x = pair.nodes(0) - pair.centres[0]
+    Er = x @ E.T
+    u = np.ascontiguousarray(-(Er - x * np.sum(x * Er, axis=1, keepdims=True)))
+    return pair.solve(u, np.zeros_like(u))
+
+
+def test_squirming_reduction_to_the_22_functions(pair4):
+    # squirming.md §1/§4: the pair functions measured with e = d and e = t (mode 1) and with
+    # E of the dd, d-perp and perp-perp types (mode 2) reconstruct F, L, S for any
+    # orientation. Exact in the continuum (axial symmetry about d); the mesh is not
+    # axisymmetric, so equality holds to the discretisation error (measured 1.3e-7 of the
+    # solitary scale 4π at level 4, s = 4); bound 1e-6 of 4π.
     d = pair4.d
-    t1 = np.cross(d, [0.0, 0.0, 1.0])
-    t1 /= np.linalg.norm(t1)
-    t2 = np.cross(d, t1)
+    t = np.cross(d, [0.0, 0.0, 1.0])
+    t /= np.linalg.norm(t)
+    t2 = np.cross(d, t)
+    Q = np.outer(d, d) - np.eye(3) / 3
+    Edt, Ett = np.outer(d, t) + np.outer(t, d), np.outer(t, t2) + np.outer(t2, t)
+    rd, rt = pair4.squirming(d), pair4.squirming(t)
+    m2 = {k: _mode2(pair4, E) for k, E in (("dd", Q), ("dt", Edt), ("tt", Ett))}
     rng = np.random.default_rng(7)
     e = rng.normal(size=3)
     e /= np.linalg.norm(e)
-    ra = pair4.squirming(e, B1=1.0)
-    parts = [pair4.squirming(v, B1=1.0) for v in (d, t1, t2)]
-    coef = [e @ d, e @ t1, e @ t2]
-    for alpha in (0, 1):
-        F = sum(c * p[alpha].force for c, p in zip(coef, parts))
-        L = sum(c * p[alpha].torque for c, p in zip(coef, parts))
-        S = sum(c * p[alpha].stresslet for c, p in zip(coef, parts))
-        assert rel(ra[alpha].force, F) < 2e-4
-        assert np.linalg.norm(ra[alpha].torque - L) < 2e-4 * np.linalg.norm(ra[0].force)
-        assert np.linalg.norm(ra[alpha].stresslet - S) < 2e-4 * np.linalg.norm(ra[0].force)
-    # Far from contact the held squirmer's force tends to 4πB1 e: at s = 4 the partner
-    # changes it by O(1/s^2)... only its sign and size are checked here (within 30 %).
-    assert ra[0].force @ e == pytest.approx(4 * PI, rel=0.3)
+    c0, Pe = e @ d, e - (e @ d) * d
+    E = np.outer(e, e) - np.eye(3) / 3
+    Edd, Edp = c0**2 - 1 / 3, c0 * Pe
+    P = np.eye(3) - np.outer(d, d)
+    Epp = P @ E @ P + 0.5 * Edd * P
+    direct1, direct2 = pair4.squirming(e), _mode2(pair4, E)
+    tol = 1e-6 * 4 * PI
+    for a in (0, 1):
+        XF, YF = rd[a].force @ d, rt[a].force @ t
+        YL = rt[a].torque @ np.cross(d, t)
+        XS, YS = np.sum(rd[a].stresslet * Q) / (2 / 3), np.sum(rt[a].stresslet * Edt) / 2
+        assert np.linalg.norm(direct1[a].force - (XF * c0 * d + YF * Pe)) < tol
+        assert np.linalg.norm(direct1[a].torque - YL * np.cross(d, e)) < tol
+        S = XS * c0 * Q + YS * (np.outer(d, Pe) + np.outer(Pe, d))
+        assert np.linalg.norm(direct1[a].stresslet - S) < tol
+        XF2 = (m2["dd"][a].force @ d) / (2 / 3)
+        YF2, YL2 = m2["dt"][a].force @ t, m2["dt"][a].torque @ np.cross(d, t)
+        XS2 = np.sum(m2["dd"][a].stresslet * Q) / (2 / 3)
+        YS2 = np.sum(m2["dt"][a].stresslet * Edt) / 2
+        ZS2 = np.sum(m2["tt"][a].stresslet * Ett) / 2
+        assert np.linalg.norm(direct2[a].force - (XF2 * Edd * d + YF2 * Edp)) < tol
+        assert np.linalg.norm(direct2[a].torque - YL2 * np.cross(d, Edp)) < tol
+        S2 = XS2 * 1.5 * Edd * Q + YS2 * (np.outer(d, Edp) + np.outer(Edp, d)) + ZS2 * Epp
+        assert np.linalg.norm(direct2[a].stresslet - S2) < tol
 
 
 def test_stimson_jeffery_pair_moving_together(pair4):
