@@ -33,6 +33,10 @@ find_package(OpenMP)  # BEM assembly and Eigen's LU use both cores when availabl
 if(OpenMP_CXX_FOUND)
   target_link_libraries(squirmers_core PUBLIC OpenMP::OpenMP_CXX)
 endif()
+option(SQUIRMERS_NATIVE "Optimise for this CPU (-march=native; BEM LU 3.6x faster, docs/bem.md)" OFF)
+if(SQUIRMERS_NATIVE)
+  target_compile_options(squirmers_core PUBLIC -march=native)  # PUBLIC: one Eigen ABI everywhere
+endif()
 
 if(SQUIRMERS_PYTHON)
   find_package(Python 3.9 REQUIRED COMPONENTS Interpreter Development.Module)

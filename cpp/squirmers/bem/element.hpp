@@ -5,7 +5,9 @@
 #pragma once
 
 #include <array>
+#include <vector>
 
+#include "squirmers/bem/quadrature.hpp"
 #include "squirmers/bem/sphere_mesh.hpp"
 
 namespace squirmers::bem {
@@ -30,13 +32,18 @@ struct SurfacePoint {
   double jac;               // |∂x/∂ξ × ∂x/∂η|
 };
 
-// The six node positions of one element relative to the sphere centre.
+// The six node positions of one element relative to the sphere centre, and the surface
+// points of the whole-element Gauss rules of orders 3, 4 and 6 (they do not depend on the
+// collocation point, so the far-field integrals reuse them).
 struct Element {
   std::array<core::Vec3, 6> X;  // X_k − c
   core::Vec3 c;
+  std::array<std::vector<SurfacePoint>, 7> rule;  // rule[n]: points of triangle_rule(n), n = 3, 4, 6
 
   Element(const SphereMesh& m, int e) : c(m.centre) {
     for (int k = 0; k < 6; ++k) X[k] = m.nodes.row(m.elements[e][k]).transpose() - c;
+    for (int n : {3, 4, 6})
+      for (const auto& t : triangle_rule(n)) rule[n].push_back(eval(t.xi, t.eta));
   }
 
   core::Vec3 position(double xi, double eta) const {
