@@ -103,6 +103,7 @@ def tabulate(raw):
         "# err = relative error (BEM - ref)/ref where |ref| >= 1e-2, else absolute error "
         "(marked a); default grading per gap",
         "# worst = max relative error over the functions with |ref| >= 1e-2",
+        "# seconds: one thread, machine shared with other jobs; clean timings: bem_timing.txt",
     ]
     for s in SEPARATIONS:
         ref, unc, src = reference(s)
@@ -112,6 +113,7 @@ def tabulate(raw):
             f"{'L' + str(lv):>11}" for lv in levels)
         out.append(hdr)
         worst = {lv: 0.0 for lv in levels}
+        beyond = {lv: 0.0 for lv in levels}
         for i, n in enumerate(NAMES):
             u = "" if unc is None else (f"{unc[i] / abs(ref[i]):.1e}" if abs(ref[i]) >= 1e-2
                                         else f"{unc[i]:.0e}a")
@@ -121,12 +123,17 @@ def tabulate(raw):
                 if abs(ref[i]) >= 1e-2:
                     e = (v - ref[i]) / ref[i]
                     worst[lv] = max(worst[lv], abs(e))
+                    ur = 0.0 if unc is None else unc[i] / abs(ref[i])
+                    beyond[lv] = max(beyond[lv], abs(e) - ur)
                     row += f" {e:>10.2e} "
                 else:
                     row += f" {v - ref[i]:>10.2e}a"
             out.append(row)
         pad = f"{'':>14} {'':>8} "
         out.append(f"{'worst':>6} {pad}" + " ".join(f"{worst[lv]:>11.2e}" for lv in levels))
+        if unc is not None:
+            out.append(f"{'worst*':>6} {pad}" + " ".join(f"{beyond[lv]:>11.2e}" for lv in levels)
+                       + "   (* = beyond the reference's own uncertainty)")
         out.append(f"{'N':>6} {pad}" + " ".join(
             f"{raw[key(s, lv)]['unknowns']:>11d}" for lv in levels))
         out.append(f"{'asm s':>6} {pad}" + " ".join(
