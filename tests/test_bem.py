@@ -75,55 +75,39 @@ def test_resistance_functions_at_s4(pair4):
         assert r[name] == pytest.approx(ref, rel=5e-4, abs=5e-6), name
 
 
-def _mode2(pair, E):
-    """Sphere 1 with the mode-2 slip -P.E.r (B2 = 1, any traceless E), sphere 2 inert."""
-    x = pair.nodes(0) - pair.centres[0]
-    Er = x @ E.T
-    u = np.ascontiguousarray(-(Er - x * np.sum(x * Er, axis=1, keepdims=True)))
-    return pair.solve(u, np.zeros_like(u))
-
-
 def test_squirming_reduction_to_the_22_functions(pair4):
-    # squirming.md §1/§4: the pair functions measured with e = d and e = t (mode 1) and with
-    # E of the dd, d-perp and perp-perp types (mode 2) reconstruct F, L, S for any
-    # orientation. Exact in the continuum (axial symmetry about d); the mesh is not
-    # axisymmetric, so equality holds to the discretisation error (measured 1.3e-7 of the
-    # solitary scale 4π at level 4, s = 4); bound 1e-6 of 4π.
+    # squirming.md §1/§4: the 22 pair functions (five solves: e = d, e = t; E of the dd, d-perp
+    # and perp-perp types) reconstruct F, L, S for any orientation. Exact in the continuum
+    # (axial symmetry about d); the mesh is not axisymmetric, so equality holds to the
+    # discretisation error (measured 1.3e-7 of the solitary scale 4π at level 4, s = 4);
+    # bound 1e-6 of 4π.
+    f = pair4.squirming_functions()
+    assert list(f) == list(bem.SQUIRMING_NAMES)
     d = pair4.d
-    t = np.cross(d, [0.0, 0.0, 1.0])
-    t /= np.linalg.norm(t)
-    t2 = np.cross(d, t)
-    Q = np.outer(d, d) - np.eye(3) / 3
-    Edt, Ett = np.outer(d, t) + np.outer(t, d), np.outer(t, t2) + np.outer(t2, t)
-    rd, rt = pair4.squirming(d), pair4.squirming(t)
-    m2 = {k: _mode2(pair4, E) for k, E in (("dd", Q), ("dt", Edt), ("tt", Ett))}
     rng = np.random.default_rng(7)
     e = rng.normal(size=3)
     e /= np.linalg.norm(e)
     c0, Pe = e @ d, e - (e @ d) * d
+    Q = np.outer(d, d) - np.eye(3) / 3
     E = np.outer(e, e) - np.eye(3) / 3
     Edd, Edp = c0**2 - 1 / 3, c0 * Pe
     P = np.eye(3) - np.outer(d, d)
     Epp = P @ E @ P + 0.5 * Edd * P
-    direct1, direct2 = pair4.squirming(e), _mode2(pair4, E)
-    tol = 1e-6 * 4 * PI
-    for a in (0, 1):
-        XF, YF = rd[a].force @ d, rt[a].force @ t
-        YL = rt[a].torque @ np.cross(d, t)
-        XS, YS = np.sum(rd[a].stresslet * Q) / (2 / 3), np.sum(rt[a].stresslet * Edt) / 2
-        assert np.linalg.norm(direct1[a].force - (XF * c0 * d + YF * Pe)) < tol
-        assert np.linalg.norm(direct1[a].torque - YL * np.cross(d, e)) < tol
-        S = XS * c0 * Q + YS * (np.outer(d, Pe) + np.outer(Pe, d))
-        assert np.linalg.norm(direct1[a].stresslet - S) < tol
-        XF2 = (m2["dd"][a].force @ d) / (2 / 3)
-        YF2, YL2 = m2["dt"][a].force @ t, m2["dt"][a].torque @ np.cross(d, t)
-        XS2 = np.sum(m2["dd"][a].stresslet * Q) / (2 / 3)
-        YS2 = np.sum(m2["dt"][a].stresslet * Edt) / 2
-        ZS2 = np.sum(m2["tt"][a].stresslet * Ett) / 2
-        assert np.linalg.norm(direct2[a].force - (XF2 * Edd * d + YF2 * Edp)) < tol
-        assert np.linalg.norm(direct2[a].torque - YL2 * np.cross(d, Edp)) < tol
-        S2 = XS2 * 1.5 * Edd * Q + YS2 * (np.outer(d, Edp) + np.outer(Edp, d)) + ZS2 * Epp
-        assert np.linalg.norm(direct2[a].stresslet - S2) < tol
+    B1, B2 = 0.7, -1.3
+    direct = pair4.squirming(e, B1=B1, B2=B2)
+    tol = 1e-6 * 4 * PI * max(abs(B1), abs(B2))
+    for a, k in ((0, "1"), (1, "2")):
+        F = B1 * (f["XF1_" + k] * c0 * d + f["YF1_" + k] * Pe) + B2 * (
+            f["XF2_" + k] * Edd * d + f["YF2_" + k] * Edp)
+        L = B1 * f["YL1_" + k] * np.cross(d, e) + B2 * f["YL2_" + k] * np.cross(d, Edp)
+        S = B1 * (f["XS1_" + k] * c0 * Q + f["YS1_" + k] * (np.outer(d, Pe) + np.outer(Pe, d)))
+        S += B2 * (f["XS2_" + k] * 1.5 * Edd * Q + f["YS2_" + k] * (np.outer(d, Edp) + np.outer(Edp, d))
+                   + f["ZS2_" + k] * Epp)
+        assert np.linalg.norm(direct[a].force - F) < tol
+        assert np.linalg.norm(direct[a].torque - L) < tol
+        assert np.linalg.norm(direct[a].stresslet - S) < tol
+    # The mode-2 slip of squirmer_slip is mode2_slip(ee - I/3) (to rounding).
+    assert np.allclose(pair4.squirmer_slip(0, e, 0.0, 1.0), pair4.mode2_slip(0, E), atol=1e-14)
 
 
 def test_stimson_jeffery_pair_moving_together(pair4):

@@ -10,6 +10,7 @@
 #include "squirmers/bem/boundary_velocity.hpp"
 #include "squirmers/bem/resolution.hpp"
 #include "squirmers/bem/rigid_resistance.hpp"
+#include "squirmers/bem/squirming_functions.hpp"
 #include "squirmers/core/errors.hpp"
 
 namespace py = pybind11;
@@ -63,6 +64,11 @@ void bind_bem(py::module_& parent) {
         return py::make_tuple(g.delta, g.width);
       },
       py::arg("gap"), "(delta, width) of the default mesh grading for the gap");
+  m.def("squirming_names", [] {
+    py::list l;
+    for (const char* n : bem::squirming_names()) l.append(n);
+    return l;
+  });
   m.def("resistance_names", [] {
     py::list l;
     for (const char* n : bem::resistance_names()) l.append(n);
@@ -127,6 +133,13 @@ void bind_bem(py::module_& parent) {
           "Tractions and force/torque/stresslet per sphere for nodal velocities (N, 3)")
       .def("rigid_resistance", [](const bem::BemSolver& s) { return bem::rigid_resistance(s); },
            py::call_guard<py::gil_scoped_release>(), "The 22 resistance functions (resistance.md §1)")
+      .def("squirming_functions",
+           [](const bem::BemSolver& s) { return bem::squirming_functions(s); },
+           py::call_guard<py::gil_scoped_release>(),
+           "The 22 squirmer-pair functions (squirming.md §1)")
+      .def("mode2_slip",
+           [](const bem::BemSolver& s, int a, const Mat3& E) { return bem::mode2_slip(s.mesh(a), E); },
+           py::arg("alpha"), py::arg("E"))
       .def("rigid_velocity",
            [](const bem::BemSolver& s, int a, const Vec3& U, const Vec3& W) {
              return bem::rigid_velocity(s.mesh(a), U, W);

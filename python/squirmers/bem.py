@@ -24,6 +24,7 @@ DEFAULT_PAIR_LEVEL = _bem.DEFAULT_PAIR_LEVEL
 DEFAULT_SINGLE_LEVEL = _bem.DEFAULT_SINGLE_LEVEL
 MIN_GAP = _bem.MIN_GAP
 RESISTANCE_NAMES = tuple(_bem.resistance_names())
+SQUIRMING_NAMES = tuple(_bem.squirming_names())
 required_level = _bem.required_level
 default_grading = _bem.default_grading
 
@@ -32,6 +33,7 @@ __all__ = [
     "DEFAULT_SINGLE_LEVEL",
     "MIN_GAP",
     "RESISTANCE_NAMES",
+    "SQUIRMING_NAMES",
     "OneSphere",
     "SphereResult",
     "TwoSpheres",
@@ -115,6 +117,13 @@ class _Base:
         """(N, 3) squirming slip -B1 P.e - B2 P.E.r (model.md §2) on sphere alpha."""
         return self._cpp.squirmer_slip(alpha, _vec("e", e), float(B1), float(B2))
 
+    def mode2_slip(self, alpha, E) -> np.ndarray:
+        """(N, 3) mode-2 slip -P.E.r for any symmetric traceless 3x3 E (B2 = 1)."""
+        E = np.asarray(E, dtype=float)
+        if E.shape != (3, 3):
+            raise ValueError(f"E must be 3x3, got shape {E.shape}")
+        return self._cpp.mode2_slip(alpha, E)
+
 
 class OneSphere(_Base):
     """One sphere of radius 1 at ``centre`` with a uniform mesh of the given level."""
@@ -169,6 +178,11 @@ class TwoSpheres(_Base):
     def resistance(self) -> dict[str, float]:
         """The 22 inert resistance functions of resistance.md §1 at this separation."""
         return dict(zip(RESISTANCE_NAMES, self._cpp.rigid_resistance()))
+
+    def squirming_functions(self) -> dict[str, float]:
+        """The 22 squirmer-pair functions of squirming.md §1 at this separation (sphere 1
+        squirming, sphere 2 inert, both held; F in μaB, L and S in μa²B)."""
+        return dict(zip(SQUIRMING_NAMES, self._cpp.squirming_functions()))
 
     def squirming(self, e, B1=1.0, B2=0.0) -> tuple[SphereResult, SphereResult]:
         """Sphere 1 squirming with orientation e (modes B1, B2), sphere 2 inert; both held."""

@@ -43,3 +43,20 @@ RowMatX3 squirmer_slip(const SphereMesh& m, const Vec3& e_in, double B1, double 
 }
 
 }  // namespace squirmers::bem
+
+namespace squirmers::bem {
+
+RowMatX3 mode2_slip(const SphereMesh& m, const Mat3& E) {
+  if (!E.allFinite() || (E - E.transpose()).norm() > 1e-12 * (1.0 + E.norm()) ||
+      std::abs(E.trace()) > 1e-12 * (1.0 + E.norm()))
+    throw std::invalid_argument("E (mode-2 squirming tensor) must be finite, symmetric and traceless");
+  RowMatX3 u(m.num_nodes(), 3);
+  for (int i = 0; i < m.num_nodes(); ++i) {
+    const Vec3 r = (m.nodes.row(i).transpose() - m.centre).normalized();
+    const Vec3 Er = E * r;
+    u.row(i) = -(Er - r * r.dot(Er)).transpose();
+  }
+  return u;
+}
+
+}  // namespace squirmers::bem

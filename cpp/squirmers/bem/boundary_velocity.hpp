@@ -17,4 +17,8 @@ core::RowMatX3 linear_velocity(const SphereMesh& m, const core::Mat3& E);
 // with e the (normalised) orientation.
 core::RowMatX3 squirmer_slip(const SphereMesh& m, const core::Vec3& e, double B1, double B2);
 
+// The mode-2 slip for any symmetric traceless E (the slip is linear in E): u = −P·E·r̂.
+// squirmer_slip's mode-2 part is mode2_slip(E = eeᵀ − I/3) times B2.
+core::RowMatX3 mode2_slip(const SphereMesh& m, const core::Mat3& E);
+
 }  // namespace squirmers::bem
