@@ -82,16 +82,18 @@ def main():
              f"OMP_NUM_THREADS={os.environ.get('OMP_NUM_THREADS', 'unset')}",
              "# units μaB (F), μa²B (L, S); solitary limits XF1_1 = YF1_1 = XS2_1 = YS2_1 = "
              f"ZS2_1 = 4π = {4 * PI:.6f}",
-             "# levels: default (max(DEFAULT_PAIR_LEVEL, required_level)) and 8"]
+             "# levels: default (max(DEFAULT_PAIR_LEVEL, required_level)) and 8 for gaps <= 0.1"]
     res = {}
     for gap in GAPS:
-        for level in sorted({max(bem.DEFAULT_PAIR_LEVEL, bem.required_level(gap)), 8}):
+        # The default level, and level 8 near contact to show convergence.
+        base = max(bem.DEFAULT_PAIR_LEVEL, bem.required_level(gap))
+        for level in sorted({base, 8} if gap <= 0.1 else {base}):
             t0 = time.perf_counter()
             p = bem.TwoSpheres(2.0 + gap, level=level, direction=(0.0, 0.0, 1.0))
             res[(gap, level)] = functions(p)
             print(f"gap {gap} level {level}: {time.perf_counter() - t0:.1f}s", flush=True)
             del p
-    keys = sorted(res)
+    keys = sorted(res, key=lambda k: (-k[0], k[1]))
     lines.append(f"{'name':>6} " + " ".join(f"{f'e={g:g},L{lv}':>13}" for g, lv in keys))
     for n in NAMES:
         lines.append(f"{n:>6} " + " ".join(f"{res[k][n]:>13.6g}" for k in keys))

@@ -49,8 +49,9 @@ def main():
     best = {}
     for gap in GAPS:
         ref = reference(2.0 + gap)
-        # The default level and level 8 (the finest affordable: 4 × 0.6 GB of matrices).
-        for level in sorted({max(bem.DEFAULT_PAIR_LEVEL, bem.required_level(gap)), 8}):
+        # The default level, and level 8 (4 × 0.45 GB of matrices) for gaps <= 0.1.
+        base = max(bem.DEFAULT_PAIR_LEVEL, bem.required_level(gap))
+        for level in sorted({base, 8} if gap <= 0.1 else {base}):
             t0 = time.perf_counter()
             p = bem.TwoSpheres(2.0 + gap, level=level)
             r1, r2 = p.solve(p.rigid_velocity(0, U=p.d), p.rigid_velocity(1, U=p.d))

@@ -101,8 +101,8 @@ def test_squirming_reduction_to_the_22_functions(pair4):
             f["XF2_" + k] * Edd * d + f["YF2_" + k] * Edp)
         L = B1 * f["YL1_" + k] * np.cross(d, e) + B2 * f["YL2_" + k] * np.cross(d, Edp)
         S = B1 * (f["XS1_" + k] * c0 * Q + f["YS1_" + k] * (np.outer(d, Pe) + np.outer(Pe, d)))
-        S += B2 * (f["XS2_" + k] * 1.5 * Edd * Q + f["YS2_" + k] * (np.outer(d, Edp) + np.outer(Edp, d))
-                   + f["ZS2_" + k] * Epp)
+        sym_dp = np.outer(d, Edp) + np.outer(Edp, d)
+        S += B2 * (f["XS2_" + k] * 1.5 * Edd * Q + f["YS2_" + k] * sym_dp + f["ZS2_" + k] * Epp)
         assert np.linalg.norm(direct[a].force - F) < tol
         assert np.linalg.norm(direct[a].torque - L) < tol
         assert np.linalg.norm(direct[a].stresslet - S) < tol

@@ -150,7 +150,8 @@ class TwoSpheres(_Base):
     def __init__(self, s: float, level: int | None = None, direction=(0.0, 0.0, 1.0),
                  centre1=(0.0, 0.0, 0.0), grading=None):
         s = float(s)
-        if not np.isfinite(s) or s - 2.0 < MIN_GAP:
+        # (1 - 1e-9): s = 2 + MIN_GAP in decimal is a hair below it in binary.
+        if not np.isfinite(s) or s - 2.0 < MIN_GAP * (1.0 - 1e-9):
             raise ValueError(f"s must be finite with gap s - 2 >= {MIN_GAP}, got s = {s}")
         self.s = s
         self.gap = s - 2.0
