@@ -133,3 +133,27 @@ def test_coarse_mesh_refused_with_the_level_needed():
 def test_bad_velocity_shape(one):
     with pytest.raises(ValueError, match="shape"):
         one.solve(np.zeros((5, 3)))
+
+
+def _stimson_jeffery(s):
+    """Exact λ = drag/(6πμaU) of two equal spheres moving together along their line of
+    centres (Stimson & Jeffery 1926, bispherical series; s = 2 cosh α)."""
+    mpmath = pytest.importorskip("mpmath")
+    mpmath.mp.dps = 30
+    a = mpmath.acosh(mpmath.mpf(s) / 2)
+    tot = mpmath.mpf(0)
+    for n in range(1, 400):
+        num = 4 * mpmath.sinh((n + 0.5) * a) ** 2 - (2 * n + 1) ** 2 * mpmath.sinh(a) ** 2
+        den = 2 * mpmath.sinh((2 * n + 1) * a) + (2 * n + 1) * mpmath.sinh(2 * a)
+        tot += mpmath.mpf(n * (n + 1)) / ((2 * n - 1) * (2 * n + 3)) * (1 - num / den)
+    return float(4 * mpmath.sinh(a) / 3 * tot)
+
+
+def test_stimson_jeffery_near_contact_against_the_exact_series():
+    # s = 2.1 (gap 0.1) at its required level 4: the pair moving together along d. The
+    # series converges geometrically (terms < 1e-25 after n = 103 at s = 2.1; 400 are
+    # summed). BEM measured 5.2e-7 relative at level 4 (1.4e-7 at level 6,
+    # bem_stimson_jeffery.txt); bound 3e-6.
+    p = bem.TwoSpheres(2.1, level=bem.required_level(0.1))
+    r1, _ = p.solve(p.rigid_velocity(0, U=p.d), p.rigid_velocity(1, U=p.d))
+    assert -(r1.force @ p.d) / (6 * PI) == pytest.approx(_stimson_jeffery(2.1), rel=3e-6)
