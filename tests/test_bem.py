@@ -26,8 +26,8 @@ def rel(a, b):
 
 def test_translation_rotation_strain(one):
     U, W = np.array([1.0, 0.5, -0.3]), np.array([0.2, 1.0, 0.4])
-    # Rigid translation is reproduced to the quadrature error (7e-8 measured).
-    assert rel(one.solve(one.rigid_velocity(0, U=U)).force, -6 * PI * U) < 3e-7
+    # Rigid translation is reproduced to the quadrature error (2.5e-9 measured).
+    assert rel(one.solve(one.rigid_velocity(0, U=U)).force, -6 * PI * U) < 1e-8
     # Level 2: 3.7e-4 measured for rotation and strain.
     assert rel(one.solve(one.rigid_velocity(0, Omega=W)).torque, -8 * PI * W) < 1.2e-3
     E = np.array([[1.0, 0.3, 0.0], [0.3, -0.4, 0.2], [0.0, 0.2, -0.6]])
@@ -38,7 +38,7 @@ def test_translation_rotation_strain(one):
 def test_held_squirmer_force_torque_and_stresslet_split(one):
     e = np.array([1.0, 2.0, -0.5]) / np.linalg.norm([1.0, 2.0, -0.5])
     r = one.solve(one.squirmer_slip(0, e, B1=1.0, B2=0.0))
-    assert rel(r.force, 4 * PI * e) < 1.5e-5  # measured 4e-6
+    assert rel(r.force, 4 * PI * e) < 1.5e-5  # measured 4.3e-6
     assert np.linalg.norm(r.torque) < 1e-6  # zero by symmetry; 1e-8 measured
     B2 = 2.0
     r = one.solve(one.squirmer_slip(0, e, B1=0.0, B2=B2))

@@ -113,10 +113,10 @@ SingleErrors single_sphere_errors(int level) {
 
 TEST(BemSingleSphere, ExactResultsAndConvergence) {
   const SingleErrors e1 = single_sphere_errors(1), e2 = single_sphere_errors(2);
-  // Level 2 (486 unknowns) measured: translation 7e-8 (rigid translation is reproduced to
-  // the quadrature error), rotation and strain 3.7e-4, squirmer force 4e-6, squirmer
-  // stresslet 3.8e-4 (traction part 1.0e-4, velocity part 2.8e-4); margins ×3.
-  EXPECT_LT(e2.force, 3e-7);
+  // Level 2 (486 unknowns) measured: translation 2.5e-9 (rigid translation is reproduced
+  // to the quadrature error), rotation and strain 3.7e-4, squirmer force 4.3e-6, squirmer
+  // stresslet 3.8e-4 (traction part 1.0e-4, velocity part 2.8e-4); margins ×3-4.
+  EXPECT_LT(e2.force, 1e-8);
   EXPECT_LT(e2.torque, 1.2e-3);
   EXPECT_LT(e2.strain, 1.2e-3);
   EXPECT_LT(e2.sq_force, 1.5e-5);
