@@ -53,7 +53,8 @@ def errors(level):
 
 def main(levels):
     cpu = subprocess.run(["lscpu"], capture_output=True, text=True).stdout
-    model = next((ln.split(":", 1)[1].strip() for ln in cpu.splitlines() if "Model name" in ln), "?")
+    model = next((ln.split(":", 1)[1].strip() for ln in cpu.splitlines()
+                  if "Model name" in ln), "?")
     lines = [
         "# BEM single-sphere convergence (benchmarks/bem_convergence.py)",
         f"# machine: {platform.machine()}, {os.cpu_count()} cores, {model}; "

@@ -76,7 +76,8 @@ def functions(p):
 
 def main():
     cpu = subprocess.run(["lscpu"], capture_output=True, text=True).stdout
-    model = next((ln.split(":", 1)[1].strip() for ln in cpu.splitlines() if "Model name" in ln), "?")
+    model = next((ln.split(":", 1)[1].strip() for ln in cpu.splitlines()
+                  if "Model name" in ln), "?")
     lines = ["# Squirmer (sphere 1) next to an inert sphere, both held (benchmarks/bem_squirming.py)",
              f"# machine: {platform.machine()}, {os.cpu_count()} cores, {model}; "
              f"OMP_NUM_THREADS={os.environ.get('OMP_NUM_THREADS', 'unset')}",

@@ -6,8 +6,7 @@ s = 2 cosh α,
     λ = (4/3) sinh α Σ_{n≥1} n(n+1)/((2n−1)(2n+3))
           [1 − (4 sinh²((n+½)α) − (2n+1)² sinh²α) / (2 sinh((2n+1)α) + (2n+1) sinh 2α)],
 summed with mpmath to 1e-25 per term. For each gap: the BEM λ at the default level and at
-level 8 (near contact), the exact λ, and λ from the Jeffrey–Onishi all-s forms (what the
-resistance tables use); then the BEM values extrapolated to ε → 0 by a least-squares fit
+level 8 (near contact), the exact λ, and XA11 + XA12 from squirmers.resistance (exact=True); then the BEM values extrapolated to ε → 0 by a least-squares fit
 λ = a + b ε ln ε + c ε over the smallest gaps, against the exact series at ε = 1e-6.
 Writes results/bem_stimson_jeffery.txt.
 
@@ -17,18 +16,16 @@ Writes results/bem_stimson_jeffery.txt.
 import os
 import platform
 import subprocess
-import sys
 import time
 from pathlib import Path
 
 import mpmath as mp
 import numpy as np
 
-from squirmers import bem
+from squirmers import bem, resistance
 
 HERE = Path(__file__).parent
 GAPS = [0.5, 0.2, 0.1, 0.05, 0.02, 0.01, 0.005]
-sys.path.insert(0, str(HERE))
 
 
 def exact(s):
@@ -47,27 +44,21 @@ def exact(s):
 
 
 def reference(s):
-    try:
-        from squirmers import resistance  # noqa: PLC0415
-
-        v = resistance.scalars(s, exact=True)
-        return v["XA11"] + v["XA12"]
-    except (ImportError, AttributeError):
-        import jeffrey_onishi  # noqa: PLC0415
-
-        v = jeffrey_onishi.all_s(s)
-        return v[0] + v[1]
+    """XA11 + XA12 from the resistance area's exact evaluator."""
+    v = resistance.scalars(s, exact=True)
+    return float(v["XA11"] + v["XA12"])
 
 
 def main():
     cpu = subprocess.run(["lscpu"], capture_output=True, text=True).stdout
-    model = next((ln.split(":", 1)[1].strip() for ln in cpu.splitlines() if "Model name" in ln), "?")
+    model = next((ln.split(":", 1)[1].strip() for ln in cpu.splitlines()
+                  if "Model name" in ln), "?")
     lines = ["# Stimson–Jeffery drag ratio λ = -F·d/(6πU), both spheres moving with U d "
              "(benchmarks/bem_stimson_jeffery.py)",
              f"# machine: {platform.machine()}, {os.cpu_count()} cores, {model}; "
              f"OMP_NUM_THREADS={os.environ.get('OMP_NUM_THREADS', 'unset')}",
              f"{'gap':>7} {'level':>5} {'lambda_BEM':>12} {'exact':>12} {'rel.err':>9} "
-             f"{'J-O all-s':>12} {'J-O err':>9} {'sec':>6}"]
+             f"{'resistance':>12} {'res.err':>9} {'sec':>6}"]
     best = {}
     for gap in GAPS:
         ex = exact(2.0 + gap)

@@ -48,7 +48,8 @@ def main():
     from squirmers import bem  # noqa: PLC0415
 
     cpu = subprocess.run(["lscpu"], capture_output=True, text=True).stdout
-    model = next((ln.split(":", 1)[1].strip() for ln in cpu.splitlines() if "Model name" in ln), "?")
+    model = next((ln.split(":", 1)[1].strip() for ln in cpu.splitlines()
+                  if "Model name" in ln), "?")
     load = os.getloadavg()[0]
     lines = ["# Two-sphere BEM cost per separation (benchmarks/bem_timing.py), median of 3 runs",
              f"# machine: {platform.machine()}, {os.cpu_count()} cores, {model}; "

@@ -5,8 +5,8 @@ default grading, with the assembly/factorisation seconds, and stores them in
 results/bem_two_sphere_raw.json (kept between runs; existing entries are reused).
 Step 2 tabulates the relative error of each function (absolute error where |value| < 1e-2)
 against the reference into results/bem_two_sphere.txt: resistance.md §5 tables for
-s = 2.5, 3, 4, 6; the exact evaluator squirmers.resistance.scalars(s, exact=True) where it
-is installed, otherwise the Jeffrey–Onishi all-s forms of benchmarks/jeffrey_onishi.py.
+s = 2.5, 3, 4, 6; the exact evaluator squirmers.resistance.scalars(s, exact=True) for
+s = 2.01, 2.05, 2.1.
 
     OMP_NUM_THREADS=1 python benchmarks/bem_two_sphere.py [--tabulate]
 """
@@ -21,7 +21,7 @@ from pathlib import Path
 
 import numpy as np
 
-from squirmers import bem
+from squirmers import bem, resistance
 
 HERE = Path(__file__).parent
 RAW = HERE / "results" / "bem_two_sphere_raw.json"
@@ -77,26 +77,17 @@ def compute():
 
 
 def reference(s):
-    """(values, uncertainty or None, source)."""
+    """(values, source)."""
     if s in TABLE:
-        return np.array(TABLE[s]), None, "resistance.md §5 table (7 digits)"
-    try:
-        from squirmers import resistance  # noqa: PLC0415
-
-        v = resistance.scalars(s, exact=True)
-        return np.array([v[n] for n in NAMES]), None, "squirmers.resistance exact"
-    except (ImportError, AttributeError):
-        sys.path.insert(0, str(HERE))
-        import jeffrey_onishi  # noqa: PLC0415
-
-        return (np.array(jeffrey_onishi.all_s(s)), jeffrey_onishi.uncertainty(s),
-                "Jeffrey-Onishi all-s forms, 150 terms (jeffrey_onishi.py); "
-                "column 'ref_unc' = its spread over 90/120/150 terms")
+        return np.array(TABLE[s]), "resistance.md §5 table (7 digits)"
+    v = resistance.scalars(s, exact=True)
+    return np.array([float(v[n]) for n in NAMES]), "squirmers.resistance exact"
 
 
 def tabulate(raw):
     cpu = subprocess.run(["lscpu"], capture_output=True, text=True).stdout
-    model = next((ln.split(":", 1)[1].strip() for ln in cpu.splitlines() if "Model name" in ln), "?")
+    model = next((ln.split(":", 1)[1].strip() for ln in cpu.splitlines()
+                  if "Model name" in ln), "?")
     out = [
         "# BEM two-sphere resistance functions (benchmarks/bem_two_sphere.py)",
         f"# machine: {platform.machine()}, {os.cpu_count()} cores, {model}",
@@ -106,34 +97,26 @@ def tabulate(raw):
         "# seconds: one thread, machine shared with other jobs; clean timings: bem_timing.txt",
     ]
     for s in SEPARATIONS:
-        ref, unc, src = reference(s)
+        ref, src = reference(s)
         out.append(f"\n## s = {s} (gap {s - 2:g}); reference: {src}")
         levels = [lv for lv in LEVELS if key(s, lv) in raw]
-        hdr = f"{'name':>6} {'reference':>14} {'ref_unc':>8} " + " ".join(
+        hdr = f"{'name':>6} {'reference':>14} " + " ".join(
             f"{'L' + str(lv):>11}" for lv in levels)
         out.append(hdr)
         worst = {lv: 0.0 for lv in levels}
-        beyond = {lv: 0.0 for lv in levels}
         for i, n in enumerate(NAMES):
-            u = "" if unc is None else (f"{unc[i] / abs(ref[i]):.1e}" if abs(ref[i]) >= 1e-2
-                                        else f"{unc[i]:.0e}a")
-            row = f"{n:>6} {ref[i]:>14.7g} {u:>8} "
+            row = f"{n:>6} {ref[i]:>14.7g} "
             for lv in levels:
                 v = raw[key(s, lv)]["values"][i]
                 if abs(ref[i]) >= 1e-2:
                     e = (v - ref[i]) / ref[i]
                     worst[lv] = max(worst[lv], abs(e))
-                    ur = 0.0 if unc is None else unc[i] / abs(ref[i])
-                    beyond[lv] = max(beyond[lv], abs(e) - ur)
                     row += f" {e:>10.2e} "
                 else:
                     row += f" {v - ref[i]:>10.2e}a"
             out.append(row)
-        pad = f"{'':>14} {'':>8} "
+        pad = f"{'':>14} "
         out.append(f"{'worst':>6} {pad}" + " ".join(f"{worst[lv]:>11.2e}" for lv in levels))
-        if unc is not None:
-            out.append(f"{'worst*':>6} {pad}" + " ".join(f"{beyond[lv]:>11.2e}" for lv in levels)
-                       + "   (* = beyond the reference's own uncertainty)")
         out.append(f"{'N':>6} {pad}" + " ".join(
             f"{raw[key(s, lv)]['unknowns']:>11d}" for lv in levels))
         out.append(f"{'asm s':>6} {pad}" + " ".join(
