@@ -9,6 +9,7 @@ namespace py = pybind11;
 
 void bind_box(py::module_& m);
 void bind_dynamics(py::module_& m);
+void bind_bem(py::module_& m);
 void bind_resistance(py::module_& m);
 void bind_stress(py::module_& m);
 
@@ -18,6 +19,7 @@ PYBIND11_MODULE(_core, m) {
                                                            PyExc_RuntimeError);
   bind_box(m);
   bind_dynamics(m);
+  bind_bem(m);
   bind_resistance(m);
   bind_stress(m);
 }
