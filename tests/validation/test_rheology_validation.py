@@ -48,7 +48,7 @@ def test_appendix_b_random_sequential_addition(c):
     assert abs(m - (1 + 2.5 * c + 5.0 * c * c)) < 0.02 * m
 
 
-KNOWN_GAP = ("H_xy comes out 14.98 +- 0.06 (inert) and 15.39 +- 0.33 (solitary squirming) "
+KNOWN_GAP = ("H_xy comes out 14.77 +- 0.21 (inert) and 16.3 +- 0.9 (solitary squirming) "
              "with every minimum-image pair; the pairwise far field changes H_xy by 1.0 "
              "between cutoffs 6 and inf (docs/stress.md, benchmarks/results/"
              "stress_accuracy.txt): not reproduced")
