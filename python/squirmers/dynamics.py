@@ -108,7 +108,8 @@ class Simulation:
         return self._cpp_obj.rejected_steps
 
     def timings(self) -> dict:
-        """Seconds in pair search, assembly and solve, and the number of solves."""
+        """Seconds in pair search, assembly and solve; the number of solves (calls), CG
+        iterations, and solves where R was not positive definite (indefinite: LU used)."""
         return self._cpp_obj.timings()
 
 

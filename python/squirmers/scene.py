@@ -47,7 +47,8 @@ class Scene:
     Initial state: ``random`` (seeded, surface gaps >= ``initial_min_gap``), ``lattice``
     (simple cubic, n a perfect cube) or ``explicit`` (``positions``, ``orientations``,
     (n, 3) arrays).
-    Integrator: ``ab4`` (fixed step ``dt``) or ``dopri5`` (adaptive, absolute error
+    Integrator: ``ab4`` (fixed step ``dt``; default 1e-3, chosen from
+    benchmarks/results/step_accuracy.txt) or ``dopri5`` (adaptive, absolute error
     tolerance ``tol`` per step, first trial step ``dt``).
     ``cutoff``: hydrodynamic interaction cutoff, centre distance > 2 (``inf``: every
     minimum-image pair, as in the paper); ``solver``: ``auto`` (dense without a cutoff,
