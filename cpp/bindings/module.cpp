@@ -9,6 +9,7 @@ namespace py = pybind11;
 
 void bind_box(py::module_& m);
 void bind_dynamics(py::module_& m);
+void bind_bem(py::module_& m);
 void bind_resistance(py::module_& m);
 
 PYBIND11_MODULE(_core, m) {
@@ -17,5 +18,6 @@ PYBIND11_MODULE(_core, m) {
                                                            PyExc_RuntimeError);
   bind_box(m);
   bind_dynamics(m);
+  bind_bem(m);
   bind_resistance(m);
 }
