@@ -1,13 +1,14 @@
 """Stimson–Jeffery: two equal spheres translating together along their line of centres.
 
 Each feels the drag λ·6πμaU with λ = XA11 + XA12 (resistance.md §1). Reference: Stimson &
-Jeffery's exact bispherical-coordinate series (1926; Happel & Brenner eq. 6-3.46), with
+Jeffery's exact bispherical-coordinate series (Proc. R. Soc. A 111, 1926), with
 s = 2 cosh α,
     λ = (4/3) sinh α Σ_{n≥1} n(n+1)/((2n−1)(2n+3))
           [1 − (4 sinh²((n+½)α) − (2n+1)² sinh²α) / (2 sinh((2n+1)α) + (2n+1) sinh 2α)],
-summed with mpmath to 1e-25 per term. For each gap: the BEM λ at the default level and at
-level 8 (near contact), the exact λ, and XA11 + XA12 from squirmers.resistance (exact=True); then the BEM values extrapolated to ε → 0 by a least-squares fit
-λ = a + b ε ln ε + c ε over the smallest gaps, against the exact series at ε = 1e-6.
+summed with mpmath to 1e-25 per term. For each gap: the BEM λ at the default level, the
+exact λ, and XA11 + XA12 from squirmers.resistance (exact=True); then the BEM values
+extrapolated to ε → 0 by a least-squares fit λ = a + b ε ln ε + c ε over the smallest
+gaps, against the exact series at ε = 1e-6.
 Writes results/bem_stimson_jeffery.txt.
 
     OMP_NUM_THREADS=1 python benchmarks/bem_stimson_jeffery.py
@@ -63,9 +64,9 @@ def main():
     for gap in GAPS:
         ex = exact(2.0 + gap)
         jo = reference(2.0 + gap)
-        # The default level, and level 8 (4 × 0.45 GB of matrices) for gaps <= 0.1.
-        base = max(bem.DEFAULT_PAIR_LEVEL, bem.required_level(gap))
-        for level in sorted({base, 8} if gap <= 0.1 else {base}):
+        # The default level (an earlier run with level 8 as well agreed with it to 1e-7:
+        # the error here is the discretisation's at the default level).
+        for level in (max(bem.DEFAULT_PAIR_LEVEL, bem.required_level(gap)),):
             t0 = time.perf_counter()
             p = bem.TwoSpheres(2.0 + gap, level=level)
             r1, r2 = p.solve(p.rigid_velocity(0, U=p.d), p.rigid_velocity(1, U=p.d))
@@ -79,7 +80,7 @@ def main():
     lam = np.array([best[x] for x in GAPS[-4:]])
     A = np.stack([np.ones_like(g), g * np.log(g), g], axis=1)
     coef = np.linalg.lstsq(A, lam, rcond=None)[0]
-    lines.append(f"\n# fit over gaps {GAPS[-4:]} (finest level): lambda(0) = {coef[0]:.6f}, "
+    lines.append(f"\n# fit over gaps {GAPS[-4:]}: lambda(0) = {coef[0]:.6f}, "
                  f"b = {coef[1]:.4f}, c = {coef[2]:.4f}")
     lines.append(f"# exact series at gap 1e-6: {exact(2.0 + 1e-6):.6f}"
                  " (contact value; the spec's 0.6450 rounds it down, and resistance.md §3's"
