@@ -9,6 +9,7 @@ namespace py = pybind11;
 
 void bind_bem(py::module_& m);
 void bind_resistance(py::module_& m);
+void bind_pairdb(py::module_& m);
 
 PYBIND11_MODULE(_core, m) {
   m.doc() = "squirmers C++ core (see ARCHITECTURE.md)";
@@ -16,4 +17,5 @@ PYBIND11_MODULE(_core, m) {
                                                            PyExc_RuntimeError);
   bind_bem(m);
   bind_resistance(m);
+  bind_pairdb(m);
 }

@@ -1,0 +1,58 @@
+// The squirmer pair database as a C++ table (docs/pairdb.md; squirming.md §1–3).
+// The 22 pair functions of the gap eps = r − 2 (radius a = 1), in the order of
+// python/squirmers/pairdb.py NAMES = [α = 1 | α = 2] × (XF1, YF1, YL1, XS1, YS1, XF2, YF2,
+// YL2, XS2, YS2, ZS2), i.e. the order of the engine's assembly::SquirmPairValues:
+//   eps_min ≤ eps ≤ eps_max: C2 cubic spline in x = ln eps from node values and second
+//     derivatives (both from the file; Python computes the not-a-knot second derivatives);
+//   eps < eps_min: X(eps_min) + a ln(eps_min / eps) (squirming.md §2);
+//   eps > eps_max: X_inf + c r^−p.
+// Units: F in μaB_n, torque and stresslet in μa²B_n. Evaluation: one binary search + one
+// cubic per function, no allocation.
+#pragma once
+
+#include <array>
+#include <vector>
+
+#include "squirmers/core/types.hpp"
+
+namespace squirmers::pairdb {
+
+inline constexpr int kPerSphere = 11;
+inline constexpr int kFunctions = 2 * kPerSphere;
+using PairValues = std::array<double, kFunctions>;  // [α = 1 | α = 2]
+
+class PairTable {
+ public:
+  // eps: n ≥ 4 increasing gaps; values, second: n × 22 row-major (d²X/d(ln eps)²);
+  // lubrication a, tail_c, tail_p, limits: 22 each. Throws std::invalid_argument.
+  PairTable(std::vector<double> eps, std::vector<double> values, std::vector<double> second,
+            const PairValues& lubrication, const PairValues& tail_c, const PairValues& tail_p,
+            const PairValues& limits);
+  // The 22 functions at centre distance r > 2 (in a).
+  PairValues values(double r) const;
+  double eps_min() const { return eps_.front(); }
+  double eps_max() const { return eps_.back(); }
+  int num_nodes() const { return static_cast<int>(eps_.size()); }
+
+ private:
+  std::vector<double> eps_, x_, values_, second_;
+  PairValues lubrication_, tail_c_, tail_p_, limits_;
+};
+
+// Force, torque, stresslet on one sphere of a pair from its 11 functions f (squirming.md §1):
+// e the squirmer's unit orientation, d the unit vector from the squirmer to its partner.
+struct SphereMoments {
+  core::Vec3 force = core::Vec3::Zero();
+  core::Vec3 torque = core::Vec3::Zero();
+  core::Mat3 stresslet = core::Mat3::Zero();
+};
+SphereMoments sphere_moments(const double* f, const core::Vec3& e, const core::Vec3& d,
+                             double B1, double B2);
+
+// Both squirmers of a pair at x1, x2 (orientations e1, e2), squirming.md §3 with one
+// neighbour: sphere 1 gets F_1(e1, d12) + F_2(e2, d21), solitary parts included.
+std::array<SphereMoments, 2> pair_moments(const PairTable& table, const core::Vec3& x1,
+                                          const core::Vec3& x2, const core::Vec3& e1,
+                                          const core::Vec3& e2, double B1, double B2);
+
+}  // namespace squirmers::pairdb
