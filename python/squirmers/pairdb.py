@@ -72,9 +72,10 @@ def build_order(n: int) -> list[int]:
 
 
 def _git_commit() -> str:
+    """HEAD of the checkout the build runs in (the working directory), else "unknown"."""
     try:
         return subprocess.run(["git", "rev-parse", "HEAD"], capture_output=True, text=True,
-                              cwd=Path(__file__).parent, check=True).stdout.strip()
+                              check=True).stdout.strip()
     except (OSError, subprocess.CalledProcessError):
         return "unknown"
 
