@@ -147,6 +147,13 @@ class PairDatabase:
         # slowest decay of a held squirmer's field (its Stokeslet, docs/pairdb.md).
         self.tail_p = np.where(np.isfinite(p) & (p >= 1) & (p <= 8), p, 1.0)
         self.tail_c = d1 * r1 ** self.tail_p
+        # The same table in C++ (cpp/squirmers/pairdb/table.hpp), for the engine.
+        from . import _core
+
+        self.table = _core.pairdb.PairTable(
+            self.eps, np.ascontiguousarray(self.values), np.ascontiguousarray(
+                self.second_derivatives), self.lubrication, self.tail_c, self.tail_p,
+            self.limits)
 
     def describe(self) -> str:
         lines = [f"pair database {self.path}"]

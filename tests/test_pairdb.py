@@ -1,0 +1,190 @@
+"""The squirmer pair database (docs/pairdb.md): the reduction to 22 functions against direct
+two-squirmer BEM solves, the hand-overs, the far field, the shipped file and its errors."""
+
+import json
+from pathlib import Path
+
+import h5py
+import numpy as np
+import pytest
+
+from squirmers import _core, bem, pairdb
+
+RESULTS = Path(__file__).resolve().parents[1] / "benchmarks" / "results" / "pairdb_accuracy.json"
+
+
+def _random_unit(rng):
+    v = rng.normal(size=3)
+    return v / np.linalg.norm(v)
+
+
+def _direct(s, level, d, e1, e2, B1, B2):
+    """Both spheres squirming at once (no superposition): BEM with both slips."""
+    pair = bem.TwoSpheres(s, level=level, direction=d, centre1=(0.3, -0.2, 0.1))
+    u1 = pair.squirmer_slip(0, e1, B1, B2)
+    u2 = pair.squirmer_slip(1, e2, B1, B2)
+    return pair, pair.solve(u1, u2)
+
+
+def _compare(db, pair, res, e1, e2, B1, B2):
+    """Worst error of db.pair over F, L, S of both spheres, relative to the largest
+    component of that moment."""
+    got = db.pair(pair.centres[0], pair.centres[1], e1, e2, B1, B2)
+    worst = 0.0
+    for alpha in range(2):
+        ref = (res[alpha].force, res[alpha].torque, res[alpha].stresslet)
+        for g, r in zip(got[alpha], ref):
+            worst = max(worst, np.max(np.abs(g - r)) / np.max(np.abs(r)))
+    return worst
+
+
+@pytest.fixture(scope="module")
+def coarse_db(tmp_path_factory):
+    # Level 5 is the coarsest level bem accepts at eps = 0.05 (required_level).
+    out = tmp_path_factory.mktemp("pairdb") / "coarse.h5"
+    with open(out.with_suffix(".log"), "w") as log:
+        return pairdb.build(out, level=5, points=4, eps_min=0.05, eps_max=0.4, log=log)
+
+
+@pytest.fixture(scope="module")
+def shipped():
+    return pairdb.load()
+
+
+@pytest.mark.parametrize("k", [0, 3])  # eps = 0.05 (near contact) and 0.4
+def test_pair_equals_direct_two_squirmer_solve_at_nodes(coarse_db, k):
+    # Database and direct solve share level and mesh, and the BEM is linear: the reduction
+    # of squirming.md §1 + the superposition of §3 are exact, so they agree to the LU's
+    # rounding (cond ~1e4 × 1e-16, with margin: 1e-8). This fails on any sign, index or
+    # basis-tensor error of the reconstruction, and on a wrong d for the second squirmer.
+    rng = np.random.default_rng(k)
+    s = 2.0 + coarse_db.eps[k]
+    d, e1, e2 = _random_unit(rng), _random_unit(rng), _random_unit(rng)
+    B1, B2 = 1.0, rng.uniform(-3, 3)
+    pair, res = _direct(s, 5, d, e1, e2, B1, B2)
+    assert _compare(coarse_db, pair, res, e1, e2, B1, B2) < 1e-8
+
+
+def test_pair_off_node_near_contact_against_shipped_file(shipped):
+    # eps = 0.03 lies between two nodes of the shipped grid; the direct solve uses the
+    # shipped level, so only the interpolation error remains. The interpolation study
+    # (benchmarks/pairdb_accuracy.py) bounds it: the spline through every other node
+    # misses the skipped nodes by at most `halved` (relative); a cubic spline's error
+    # scales as h^4, so the full grid is 16x better: tolerance halved / 16 x 4 (margin for
+    # the ratio of the moment's largest component to the function's scale), floor 1e-6.
+    acc = json.loads(RESULTS.read_text())
+    tol = max(4 * acc["interpolation_halved_worst_rel"] / 16, 1e-6)
+    assert tol <= 1e-3  # the stated accuracy
+    rng = np.random.default_rng(7)
+    d, e1, e2 = _random_unit(rng), _random_unit(rng), _random_unit(rng)
+    level = int(shipped.attrs["level"])
+    pair, res = _direct(2.03, level, d, e1, e2, 1.0, -1.5)
+    assert _compare(shipped, pair, res, e1, e2, 1.0, -1.5) < tol
+
+
+def test_shipped_nodes_recomputed_at_coarse_level(shipped):
+    # Recompute a shipped node at level 4 (allowed for eps >= 0.1). The refinement study
+    # measured |X_L4 - X_shipped| / max(|X|, 1) <= coarse_vs_shipped_worst at these nodes;
+    # level 4 is deterministic, so that measured difference x 1.5 (rounding margin for
+    # nothing but the 2-digit print) is the bound.
+    acc = json.loads(RESULTS.read_text())
+    tol = 1.5 * acc["coarse_vs_shipped_worst_rel"]
+    k = int(np.argmin(np.abs(shipped.eps - 1.0)))
+    f = bem.TwoSpheres(2.0 + shipped.eps[k], level=4).squirming_functions()
+    for j, name in enumerate(pairdb.NAMES):
+        ref = shipped.values[k, j]
+        assert abs(f[name] - ref) / max(abs(ref), 1.0) < tol, name
+
+
+def test_cpp_table_equals_python(shipped):
+    # Same spline, same hand-over formulas; only rounding differs (values ≤ 60: 1e-12).
+    t = shipped.table
+    r = 2.0 + np.concatenate([shipped.eps[0] * np.array([0.3, 0.9]),
+                              np.geomspace(shipped.eps[0], shipped.eps[-1], 37),
+                              shipped.eps[-1] * np.array([1.1, 5.0, 100.0])])
+    py = shipped.functions(r)
+    cpp = t.values(r)
+    for j, name in enumerate(pairdb.NAMES):
+        np.testing.assert_allclose(cpp[:, j], py[name], rtol=1e-12, atol=1e-12)
+    rng = np.random.default_rng(3)
+    x1, x2 = rng.normal(size=3), rng.normal(size=3) * 2
+    e1, e2 = _random_unit(rng), _random_unit(rng)
+    a = shipped.pair(x1, x2, e1, e2, 1.0, 0.7)
+    b = t.pair(x1, x2, e1, e2, 1.0, 0.7)
+    for p, q in zip(a, b):
+        for u, v in zip(p, q):
+            np.testing.assert_allclose(u, v, rtol=1e-12, atol=1e-12)
+
+
+@pytest.mark.parametrize("which", ["low", "high"])
+def test_hand_overs_are_continuous(shipped, which):
+    # Value jump across eps_min (lubrication form) and eps_max (tail): both forms pass
+    # through the end node, so the jump over a step of 1e-9 in eps is the slope × 1e-9
+    # (slopes ≤ 50 per unit ln eps): 1e-6 bounds it.
+    e = shipped.eps[0] if which == "low" else shipped.eps[-1]
+    lo = shipped.functions(2.0 + e * (1 - 1e-9))
+    hi = shipped.functions(2.0 + e * (1 + 1e-9))
+    for name in pairdb.NAMES:
+        assert abs(lo[name] - hi[name]) < 1e-6, name
+
+
+def test_near_contact_follows_lubrication_slope(shipped):
+    # Below eps_min the slope -dX/d ln eps is the §2 coefficient (corrected Y^S) exactly.
+    f1, f2 = shipped.functions(2.0 + 0.004), shipped.functions(2.0 + 0.002)
+    for j, name in enumerate(pairdb.NAMES):
+        slope = (f2[name] - f1[name]) / np.log(2.0)
+        assert slope == pytest.approx(shipped.lubrication[j], rel=1e-9, abs=1e-9), name
+
+
+def test_far_field_solitary_limits_and_faxen(shipped):
+    # r -> ∞: solitary limits of squirming.md §1 (4π for X^F1_1, Y^F1_1, X^S2_1, Y^S2_1,
+    # Z^S2_1, 0 otherwise). At r = 1e4 the tail c r^-p is below |c| 1e-4 ≤ 1e-2 (|c| ≤ 100
+    # with p ≥ 1), and r = 1e6 shrinks it 100x: the deviation must fall at least 50x.
+    f4, f6 = shipped.functions(1e4), shipped.functions(1e6)
+    for name in pairdb.NAMES:
+        lim = pairdb.LIMITS[name]
+        assert abs(f4[name] - lim) < 1e-2, name
+        assert abs(f6[name] - lim) <= abs(f4[name] - lim) / 50 + 1e-15, name
+    # Held squirmer = Stokeslet of strength -4πμaB1 e on the fluid: Faxén on the partner
+    # gives X^F1_2 ≈ -6π/r, Y^F1_2 ≈ -3π/r. The BEM at r = 6 deviates by 3 % and 6 %;
+    # the corrections are O(r^-2) relative, so at the last node (r = 10) ≤ 3 % (x 2 margin
+    # on 6 % x 0.36).
+    r = 2.0 + shipped.eps[-1]
+    f = shipped.functions(r)
+    assert f["XF1_2"] == pytest.approx(-6 * np.pi / r, rel=0.03)
+    assert f["YF1_2"] == pytest.approx(-3 * np.pi / r, rel=0.05)
+
+
+def test_missing_corrupt_incompatible_files(tmp_path):
+    with pytest.raises(pairdb.PairDatabaseError, match="not found.*pairdb build --out"):
+        pairdb.load(tmp_path / "nope.h5")
+    bad = tmp_path / "bad.h5"
+    bad.write_bytes(b"not an hdf5 file")
+    with pytest.raises(ValueError, match="unreadable.*pairdb build --out"):
+        pairdb.load(bad)
+    old = tmp_path / "old.h5"
+    with h5py.File(old, "w") as f:
+        f.create_dataset("eps", data=np.geomspace(0.01, 8, 5))
+        f.create_dataset("values", data=np.zeros((5, 22)))
+        f.attrs["format_version"] = 0
+        f.attrs["names"] = ",".join(pairdb.NAMES)
+    with pytest.raises(ValueError, match="format 0.*pairdb build --out"):
+        pairdb.load(old)
+    with h5py.File(old, "a") as f:
+        f.attrs["format_version"] = pairdb.FORMAT_VERSION
+        f["values"][2, 3] = np.nan
+    with pytest.raises(ValueError, match="corrupt"):
+        pairdb.load(old)
+
+
+def test_describe_prints_provenance(shipped, capsys):
+    assert pairdb.main(["describe"]) == 0
+    out = capsys.readouterr().out
+    for key in ("git_commit", "level", "format_version", "interpolation", "wall_seconds"):
+        assert key in out
+    assert isinstance(_core.pairdb.NUM_FUNCTIONS, int)
+
+
+def test_bad_input():
+    with pytest.raises(ValueError, match="r must be"):
+        pairdb.load().functions([2.5, 1.9])
