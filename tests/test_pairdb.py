@@ -51,30 +51,34 @@ def shipped():
     return pairdb.load()
 
 
-@pytest.mark.parametrize("k", [0, 3])  # eps = 0.05 (near contact) and 0.4
-def test_pair_equals_direct_two_squirmer_solve_at_nodes(coarse_db, k):
-    # Database and direct solve share level and mesh, and the BEM is linear: the reduction
-    # of squirming.md §1 + the superposition of §3 are exact, so they agree to the LU's
-    # rounding (cond ~1e4 × 1e-16, with margin: 1e-8). This fails on any sign, index or
-    # basis-tensor error of the reconstruction, and on a wrong d for the second squirmer.
+# Tolerances: the reduction of squirming.md §1 assumes rotational symmetry about d, which
+# the icosahedral mesh has only to the discretisation error, so the direct solve (random d,
+# e1, e2) and the database (functions from e = d, e ⊥ d in the mesh's own frame) differ by
+# at most about that error: docs/bem.md measures the level-5 two-sphere error as 7.0e-4 at
+# eps = 0.05 and ≤ 4.8e-5 for eps ≥ 0.1; x 3 for the slower convergence of the squirming
+# problems near contact (docs/bem.md: squirming L6-L8 differences 2-5x the rigid ones).
+@pytest.mark.parametrize("k, tol", [(0, 2.1e-3), (3, 1.5e-4)])  # eps = 0.05, 0.4
+def test_pair_equals_direct_two_squirmer_solve_at_nodes(coarse_db, k, tol):
+    # A wrong sign, index, basis tensor or d of the second squirmer gives O(1) errors.
     rng = np.random.default_rng(k)
     s = 2.0 + coarse_db.eps[k]
     d, e1, e2 = _random_unit(rng), _random_unit(rng), _random_unit(rng)
     B1, B2 = 1.0, rng.uniform(-3, 3)
     pair, res = _direct(s, 5, d, e1, e2, B1, B2)
-    assert _compare(coarse_db, pair, res, e1, e2, B1, B2) < 1e-8
+    assert _compare(coarse_db, pair, res, e1, e2, B1, B2) < tol
 
 
 def test_pair_off_node_near_contact_against_shipped_file(shipped):
     # eps = 0.03 lies between two nodes of the shipped grid; the direct solve uses the
-    # shipped level, so only the interpolation error remains. The interpolation study
-    # (benchmarks/pairdb_accuracy.py) bounds it: the spline through every other node
-    # misses the skipped nodes by at most `halved` (relative); a cubic spline's error
-    # scales as h^4, so the full grid is 16x better: tolerance halved / 16 x 4 (margin for
-    # the ratio of the moment's largest component to the function's scale), floor 1e-6.
+    # shipped level. Two errors remain: (i) interpolation, bounded by the interpolation
+    # study (benchmarks/pairdb_accuracy.py): the spline through every other node misses the
+    # skipped ones by `halved` (relative), and a cubic spline's error scales as h^4, so the
+    # full grid is 16x better (x 2 margin on the h^4 estimate); (ii) the mesh's departure
+    # from rotational symmetry about d (see above): level-6 two-sphere error ≤ 2.6e-4 at
+    # eps = 0.05, x 3 for squirming problems near contact.
     acc = json.loads(RESULTS.read_text())
-    tol = max(4 * acc["interpolation_halved_worst_rel"] / 16, 1e-6)
-    assert tol <= 1e-3  # the stated accuracy
+    tol = 2 * acc["interpolation_halved_worst_rel"] / 16 + 3 * 2.6e-4
+    assert tol <= 1e-3  # the accuracy the database states
     rng = np.random.default_rng(7)
     d, e1, e2 = _random_unit(rng), _random_unit(rng), _random_unit(rng)
     level = int(shipped.attrs["level"])

@@ -172,7 +172,7 @@ class PairDatabase:
         out = self._spline(np.log(np.clip(flat, e0, e1)))  # (m, 22)
         low, high = flat < e0, flat > e1
         out[low] = self.values[0] + np.log(e0 / flat[low])[:, None] * self.lubrication
-        rr = flat[high][:, None]
+        rr = 2.0 + flat[high][:, None]
         out[high] = self.limits + self.tail_c * rr ** (-self.tail_p)
         return {n: out[:, j].reshape(r.shape) for j, n in enumerate(NAMES)}
 
