@@ -40,10 +40,11 @@ def _compare(db, pair, res, e1, e2, B1, B2):
 
 @pytest.fixture(scope="module")
 def coarse_db(tmp_path_factory):
-    # Level 5 is the coarsest level bem accepts at eps = 0.05 (required_level).
+    # Level 4 (3 s a node) is the coarsest level bem accepts at eps = 0.1 (required_level);
+    # gaps below 0.1 are tested against the shipped file (level 6) further down.
     out = tmp_path_factory.mktemp("pairdb") / "coarse.h5"
     with open(out.with_suffix(".log"), "w") as log:
-        return pairdb.build(out, level=5, points=4, eps_min=0.05, eps_max=0.4, log=log)
+        return pairdb.build(out, level=4, points=4, eps_min=0.1, eps_max=0.8, log=log)
 
 
 @pytest.fixture(scope="module")
@@ -54,17 +55,17 @@ def shipped():
 # Tolerances: the reduction of squirming.md §1 assumes rotational symmetry about d, which
 # the icosahedral mesh has only to the discretisation error, so the direct solve (random d,
 # e1, e2) and the database (functions from e = d, e ⊥ d in the mesh's own frame) differ by
-# at most about that error: docs/bem.md measures the level-5 two-sphere error as 7.0e-4 at
-# eps = 0.05 and ≤ 4.8e-5 for eps ≥ 0.1; x 3 for the slower convergence of the squirming
-# problems near contact (docs/bem.md: squirming L6-L8 differences 2-5x the rigid ones).
-@pytest.mark.parametrize("k, tol", [(0, 2.1e-3), (3, 1.5e-4)])  # eps = 0.05, 0.4
+# at most about that error: docs/bem.md measures the level-4 two-sphere error as ≤ 1.2e-4
+# for eps ≥ 0.1; x 3 for the slower convergence of the squirming problems (docs/bem.md:
+# squirming L6-L8 differences up to 5x the rigid ones near contact, equal beyond 0.1).
+@pytest.mark.parametrize("k, tol", [(0, 3.6e-4), (3, 3.6e-4)])  # eps = 0.1, 0.8
 def test_pair_equals_direct_two_squirmer_solve_at_nodes(coarse_db, k, tol):
     # A wrong sign, index, basis tensor or d of the second squirmer gives O(1) errors.
     rng = np.random.default_rng(k)
     s = 2.0 + coarse_db.eps[k]
     d, e1, e2 = _random_unit(rng), _random_unit(rng), _random_unit(rng)
     B1, B2 = 1.0, rng.uniform(-3, 3)
-    pair, res = _direct(s, 5, d, e1, e2, B1, B2)
+    pair, res = _direct(s, 4, d, e1, e2, B1, B2)
     assert _compare(coarse_db, pair, res, e1, e2, B1, B2) < tol
 
 

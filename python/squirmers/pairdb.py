@@ -5,8 +5,8 @@ Layout of the table, in the gap eps = r - 2 (radius a = 1):
       The near-contact forms a ln(1/eps) + c are linear in x, so a spline in ln eps carries
       the logarithm exactly: subtracting it first would not change the interpolant.
   eps < eps_min : X = X(eps_min) + a ln(eps_min/eps) (squirming.md §2), a = LUBRICATION[name]
-      (the §2 coefficient, tangential stresslets corrected, docs/pairdb.md), or, where §2
-      has none, the slope of the two smallest nodes. Continuous at eps_min by construction.
+      (the §2 coefficients, tangential stresslets corrected, docs/pairdb.md). Continuous at
+      eps_min by construction.
   eps > eps_max : X = X_inf + c r^-p, X_inf the solitary limit (4π or 0, squirming.md §1),
       p the local log-log slope of X - X_inf between the two largest nodes and c chosen so
       that the tail passes through the last node (continuous).
@@ -34,15 +34,17 @@ NAMES = (
 )  # [α = 1 | α = 2], 11 each in the order of the engine's assembly::SquirmFn
 _PI = np.pi
 # Near-contact log coefficients a of X ≈ a ln(1/eps) + c (squirming.md §2; Y^S corrected to
-# (π/5, 4π/5) by the rigid-rotation argument, docs/bem.md finding 3). None: no prediction,
-# the slope of the two smallest nodes is used.
+# (π/5, 4π/5) by the rigid-rotation argument, docs/bem.md finding 3). X^S on the partner:
+# the gap pressure p gives both spheres the same stresslet -a∫p dd (x - c = ±a d, n = ±d),
+# so X^S_2 carries the log of X^S_1 (3π; BEM slopes track X^S_1's, docs/pairdb.md); E_⊥⊥
+# drives no squeeze flow: no log in Z^S2 on either sphere.
 LUBRICATION = {
     "XF1_1": 3 * _PI, "XF1_2": -3 * _PI, "YF1_1": _PI, "YF1_2": -_PI,
-    "YL1_1": 8 * _PI / 5, "YL1_2": 2 * _PI / 5, "XS1_1": 3 * _PI, "XS1_2": None,
+    "YL1_1": 8 * _PI / 5, "YL1_2": 2 * _PI / 5, "XS1_1": 3 * _PI, "XS1_2": 3 * _PI,
     "YS1_1": _PI / 5, "YS1_2": 4 * _PI / 5,
     "XF2_1": 4.5 * _PI, "XF2_2": -4.5 * _PI, "YF2_1": _PI, "YF2_2": -_PI,
-    "YL2_1": 8 * _PI / 5, "YL2_2": 2 * _PI / 5, "XS2_1": 3 * _PI, "XS2_2": None,
-    "YS2_1": _PI / 5, "YS2_2": 4 * _PI / 5, "ZS2_1": 0.0, "ZS2_2": None,
+    "YL2_1": 8 * _PI / 5, "YL2_2": 2 * _PI / 5, "XS2_1": 3 * _PI, "XS2_2": 3 * _PI,
+    "YS2_1": _PI / 5, "YS2_2": 4 * _PI / 5, "ZS2_1": 0.0, "ZS2_2": 0.0,
 }
 # Solitary limits r -> ∞ (squirming.md §1).
 LIMITS = {n: (4 * _PI if n in ("XF1_1", "YF1_1", "XS2_1", "YS2_1", "ZS2_1") else 0.0)
@@ -134,10 +136,8 @@ class PairDatabase:
         x = np.log(self.eps)
         self._spline = CubicSpline(x, self.values, axis=0, bc_type="not-a-knot")
         self.second_derivatives = self._spline(x, 2)  # (n, 22): with values, the C2 spline
-        lo, hi = self.values[:2], self.values[-2:]
-        fit = -(lo[1] - lo[0]) / (x[1] - x[0])
-        self.lubrication = np.array([fit[j] if LUBRICATION[n] is None else LUBRICATION[n]
-                                     for j, n in enumerate(NAMES)])
+        hi = self.values[-2:]
+        self.lubrication = np.array([LUBRICATION[n] for n in NAMES])
         self.limits = np.array([LIMITS[n] for n in NAMES])
         d0, d1 = hi[0] - self.limits, hi[1] - self.limits
         r0, r1 = 2 + self.eps[-2], 2 + self.eps[-1]
