@@ -74,17 +74,19 @@ def test_pair_off_node_near_contact_against_shipped_file(shipped):
     # shipped level. Two errors remain: (i) interpolation, bounded by the interpolation
     # study (benchmarks/pairdb_accuracy.py): the spline through every other node misses the
     # skipped ones by `halved` (relative), and a cubic spline's error scales as h^4, so the
-    # full grid is 16x better (x 2 margin on the h^4 estimate); (ii) the mesh's departure
+    # full grid is 16x better; (ii) the mesh's departure
     # from rotational symmetry about d (see above): level-6 two-sphere error ≤ 2.6e-4 at
     # eps = 0.05, x 3 for squirming problems near contact.
     acc = json.loads(RESULTS.read_text())
-    tol = 2 * acc["interpolation_halved_worst_rel"] / 16 + 3 * 2.6e-4
+    tol = acc["interpolation_halved_worst_rel"] / 16 + 3 * 2.6e-4
     assert tol <= 1e-3  # the accuracy the database states
     rng = np.random.default_rng(7)
     d, e1, e2 = _random_unit(rng), _random_unit(rng), _random_unit(rng)
     level = int(shipped.attrs["level"])
     pair, res = _direct(2.03, level, d, e1, e2, 1.0, -1.5)
-    assert _compare(shipped, pair, res, e1, e2, 1.0, -1.5) < tol
+    err = _compare(shipped, pair, res, e1, e2, 1.0, -1.5)
+    print(f"pair vs direct level-{level} solve at eps = 0.03: {err:.2e} (tolerance {tol:.2e})")
+    assert err < tol
 
 
 def test_shipped_nodes_recomputed_at_coarse_level(shipped):
