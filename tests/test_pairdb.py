@@ -136,11 +136,19 @@ def test_hand_overs_are_continuous(shipped, which):
 
 
 def test_near_contact_follows_lubrication_slope(shipped):
-    # Below eps_min the slope -dX/d ln eps is the §2 coefficient (corrected Y^S) exactly.
+    # Below eps_min the slope -dX/d ln eps is the one of the two smallest nodes, exactly.
     f1, f2 = shipped.functions(2.0 + 0.004), shipped.functions(2.0 + 0.002)
     for j, name in enumerate(pairdb.NAMES):
         slope = (f2[name] - f1[name]) / np.log(2.0)
         assert slope == pytest.approx(shipped.lubrication[j], rel=1e-9, abs=1e-9), name
+        # ... and it has the sign and size of the squirming.md §2 limit (corrected Y^S,
+        # partner X^S = 3π): the level-8 slopes still approach the limits from 0.86-1.19x
+        # at eps = 0.01 (docs/pairdb.md), so [0.8, 1.25] catches a wrong sign or factor 2.
+        a = pairdb.LUBRICATION[name]
+        if abs(a) > 0.5:
+            assert 0.8 <= shipped.lubrication[j] / a <= 1.25, name
+        else:  # no log predicted (Z^S2): |slope| small against the normal ones (~9)
+            assert abs(shipped.lubrication[j]) < 0.1, name
 
 
 def test_far_field_solitary_limits_and_faxen(shipped):

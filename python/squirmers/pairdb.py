@@ -4,9 +4,11 @@ Layout of the table, in the gap eps = r - 2 (radius a = 1):
   eps_min <= eps <= eps_max : cubic spline (not-a-knot, C2) in x = ln eps through BEM values.
       The near-contact forms a ln(1/eps) + c are linear in x, so a spline in ln eps carries
       the logarithm exactly: subtracting it first would not change the interpolant.
-  eps < eps_min : X = X(eps_min) + a ln(eps_min/eps) (squirming.md §2), a = LUBRICATION[name]
-      (the §2 coefficients, tangential stresslets corrected, docs/pairdb.md). Continuous at
-      eps_min by construction.
+  eps < eps_min : X = X(eps_min) + a ln(eps_min/eps) (squirming.md §2), a the slope of the
+      two smallest nodes. The BEM slopes have not converged to the §2 limits LUBRICATION
+      at eps = 0.01 (still 3-15 % off, approaching them): against a level-8 solve at
+      eps = 0.005 the local slope errs by ≤ 1.1e-2, the limit slope by ≤ 2.8e-2
+      (benchmarks/results/pairdb_near_contact.txt). Continuous at eps_min by construction.
   eps > eps_max : X = X_inf + c r^-p, X_inf the solitary limit (4π or 0, squirming.md §1),
       p the local log-log slope of X - X_inf between the two largest nodes and c chosen so
       that the tail passes through the last node (continuous).
@@ -33,11 +35,12 @@ NAMES = (
     "XF2_2", "YF2_2", "YL2_2", "XS2_2", "YS2_2", "ZS2_2",
 )  # [α = 1 | α = 2], 11 each in the order of the engine's assembly::SquirmFn
 _PI = np.pi
-# Near-contact log coefficients a of X ≈ a ln(1/eps) + c (squirming.md §2; Y^S corrected to
+# Limits ε -> 0 of the log coefficients a of X ≈ a ln(1/eps) + c (squirming.md §2; Y^S corrected to
 # (π/5, 4π/5) by the rigid-rotation argument, docs/bem.md finding 3). X^S on the partner:
 # the gap pressure p gives both spheres the same stresslet -a∫p dd (x - c = ±a d, n = ±d),
 # so X^S_2 carries the log of X^S_1 (3π; BEM slopes track X^S_1's, docs/pairdb.md); E_⊥⊥
-# drives no squeeze flow: no log in Z^S2 on either sphere.
+# drives no squeeze flow: no log in Z^S2 on either sphere. Reported against the BEM slopes
+# (benchmarks/pairdb_near_contact.py); the table extrapolates with the local slope.
 LUBRICATION = {
     "XF1_1": 3 * _PI, "XF1_2": -3 * _PI, "YF1_1": _PI, "YF1_2": -_PI,
     "YL1_1": 8 * _PI / 5, "YL1_2": 2 * _PI / 5, "XS1_1": 3 * _PI, "XS1_2": 3 * _PI,
@@ -50,7 +53,7 @@ LUBRICATION = {
 LIMITS = {n: (4 * _PI if n in ("XF1_1", "YF1_1", "XS2_1", "YS2_1", "ZS2_1") else 0.0)
           for n in NAMES}
 INTERPOLATION = ("not-a-knot cubic spline in ln(eps) between the nodes; below eps_min "
-                 "X(eps_min) + a ln(eps_min/eps); above eps_max X_inf + c r^-p through the "
+                 "X(eps_min) + a ln(eps_min/eps), a from the two smallest nodes; above eps_max X_inf + c r^-p through the "
                  "last node, p from the last two nodes")
 SHIPPED = Path(__file__).with_name("data") / "pairdb.h5"
 REBUILD = "python -m squirmers.pairdb build --out {path}"
@@ -136,8 +139,8 @@ class PairDatabase:
         x = np.log(self.eps)
         self._spline = CubicSpline(x, self.values, axis=0, bc_type="not-a-knot")
         self.second_derivatives = self._spline(x, 2)  # (n, 22): with values, the C2 spline
-        hi = self.values[-2:]
-        self.lubrication = np.array([LUBRICATION[n] for n in NAMES])
+        lo, hi = self.values[:2], self.values[-2:]
+        self.lubrication = -(lo[1] - lo[0]) / (x[1] - x[0])  # -dX/d ln eps at eps_min
         self.limits = np.array([LIMITS[n] for n in NAMES])
         d0, d1 = hi[0] - self.limits, hi[1] - self.limits
         r0, r1 = 2 + self.eps[-2], 2 + self.eps[-1]
