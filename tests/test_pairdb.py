@@ -66,7 +66,9 @@ def test_pair_equals_direct_two_squirmer_solve_at_nodes(coarse_db, k, tol):
     d, e1, e2 = _random_unit(rng), _random_unit(rng), _random_unit(rng)
     B1, B2 = 1.0, rng.uniform(-3, 3)
     pair, res = _direct(s, 4, d, e1, e2, B1, B2)
-    assert _compare(coarse_db, pair, res, e1, e2, B1, B2) < tol
+    err = _compare(coarse_db, pair, res, e1, e2, B1, B2)
+    print(f"pair vs direct level-4 solve at node eps = {s - 2:.3g}: {err:.2e} (tol {tol:.1e})")
+    assert err < tol
 
 
 def test_pair_off_node_near_contact_against_shipped_file(shipped):

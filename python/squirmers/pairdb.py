@@ -7,7 +7,7 @@ Layout of the table, in the gap eps = r - 2 (radius a = 1):
   eps < eps_min : X = X(eps_min) + a ln(eps_min/eps) (squirming.md §2), a the slope of the
       two smallest nodes. The BEM slopes have not converged to the §2 limits LUBRICATION
       at eps = 0.01 (still 3-15 % off, approaching them): against a level-8 solve at
-      eps = 0.005 the local slope errs by ≤ 1.1e-2, the limit slope by ≤ 2.8e-2
+      eps = 0.005 the local slope errs by ≤ 1.13e-2, the limit slope by ≤ 2.8e-2
       (benchmarks/results/pairdb_near_contact.txt). Continuous at eps_min by construction.
   eps > eps_max : X = X_inf + c r^-p, X_inf the solitary limit (4π or 0, squirming.md §1),
       p the local log-log slope of X - X_inf between the two largest nodes and c chosen so
