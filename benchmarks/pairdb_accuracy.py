@@ -88,13 +88,38 @@ def main(path=None):
     s_lo = -sp(x[0], 1)
     r1 = 2 + db.eps[-1]
     s_hi = sp(x[-1], 1)  # dX/d ln eps
-    t_hi = -db.tail_p * db.tail_c * r1 ** (-db.tail_p) * db.eps[-1] / r1
+    t_hi = -(db.tail_p * db.tail_c * r1 ** (-db.tail_p)
+             + (db.tail_p + 2) * db.tail_c2 * r1 ** (-db.tail_p - 2)) * db.eps[-1] / r1
     w += ["", "## hand-overs (values continuous by construction; slopes -dX/d ln eps at eps_min,"
           " dX/d ln eps at eps_max) and tail exponents p of X - X_inf ~ c r^-p",
           "  name      spline@min   lubric. a   spline@max     tail    p"]
     for j, n in enumerate(pairdb.NAMES):
         w.append(f"  {n:6s}  {s_lo[j]:10.4f}  {db.lubrication[j]:10.4f}  {s_hi[j]:10.4g}"
                  f"  {t_hi[j]:10.4g}  {db.tail_p[j]:5.2f}")
+    # Far tail: BEM (the database's level) beyond the grid against the two-term tail, and
+    # against a single power c r^-p through the last node (the simpler alternative).
+    w += ["", "## far tail: BEM beyond the grid vs the tail X_inf + c r^-p + c2 r^-(p+2); "
+          "absolute errors", "  name      p   X-X_inf@r=20   two-term@14  two-term@20  "
+          "one-power@14  one-power@20"]
+    far = {}
+    for r in (14.0, 20.0):
+        f = bem.TwoSpheres(r, level=int(db.attrs["level"])).squirming_functions()
+        far[r] = np.array([f[n] for n in pairdb.NAMES])
+    d1 = v[-1] - db.limits
+    with np.errstate(divide="ignore", invalid="ignore"):
+        p1 = np.log((v[-2] - db.limits) / d1) / np.log(r1 / (2 + db.eps[-2]))
+    p1 = np.where(np.isfinite(p1) & (p1 > 0), p1, 1.0)
+    worst_two, worst_one = 0.0, 0.0
+    rows = {r: (np.abs(np.array([db.functions(r)[n] for n in pairdb.NAMES]) - far[r]),
+                np.abs(db.limits + d1 * (r1 / r) ** p1 - far[r])) for r in far}
+    for j, n in enumerate(pairdb.NAMES):
+        w.append(f"  {n:6s}  {db.tail_p[j]:3.0f}  {far[20.0][j] - db.limits[j]:12.3e}"
+                 f"  {rows[14.0][0][j]:11.1e}  {rows[20.0][0][j]:11.1e}"
+                 f"  {rows[14.0][1][j]:12.1e}  {rows[20.0][1][j]:12.1e}")
+    worst_two = float(max(rows[r][0].max() for r in rows))
+    worst_one = float(max(rows[r][1].max() for r in rows))
+    w.append(f"  worst: two-term {worst_two:.1e}, one power {worst_one:.1e} (BEM level-"
+             f"{db.attrs['level']} error at these r: ~1e-5 relative, ~1.3e-4 on 4π)")
     # C++ evaluation speed.
     r = 2.0 + np.geomspace(db.eps[0] / 2, db.eps[-1] * 2, 200000)
     times = []
@@ -107,6 +132,7 @@ def main(path=None):
     OUT.with_suffix(".txt").write_text("\n".join(w) + "\n")
     OUT.with_suffix(".json").write_text(json.dumps(dict(
         interpolation_halved_worst_rel=worst_h, coarse_vs_shipped_worst_rel=worst_c,
+        tail_worst_abs=worst_two,
         refinement_L6_L8_worst_rel={e: max(lv[e].values()) for e in lv}), indent=1) + "\n")
     print("\n".join(w))
 

@@ -170,6 +170,13 @@ def test_far_field_solitary_limits_and_faxen(shipped):
     f = shipped.functions(r)
     assert f["XF1_2"] == pytest.approx(-6 * np.pi / r, rel=0.03)
     assert f["YF1_2"] == pytest.approx(-3 * np.pi / r, rel=0.05)
+    # Beyond the grid (r = 20, the tail): Faxén with the source dipole, the Laplacian term and
+    # one reflection, X^F1_2 = -6π/r - (11π/2)/r^3 + O(r^-4) (docs/pairdb.md). Its O(r^-4)
+    # rest was 1.3e-3 at r = 10 (BEM), so ≤ 1e-4 at r = 20; the tail's own error against
+    # BEM solves at r = 14, 20 is ≤ 6.4e-4 (results file): 1e-3 in all.
+    r = 20.0
+    assert shipped.functions(r)["XF1_2"] == pytest.approx(
+        -6 * np.pi / r - 5.5 * np.pi / r**3, abs=1e-3)
 
 
 def test_missing_corrupt_incompatible_files(tmp_path):

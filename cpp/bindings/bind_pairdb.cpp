@@ -28,12 +28,13 @@ void bind_pairdb(py::module_& m) {
   py::class_<pdb::PairTable>(sub, "PairTable")
       .def(py::init([](const CArray& eps, const CArray& values, const CArray& second,
                        const pdb::PairValues& lub, const pdb::PairValues& tail_c,
-                       const pdb::PairValues& tail_p, const pdb::PairValues& limits) {
+                       const pdb::PairValues& tail_c2, const pdb::PairValues& tail_p,
+                       const pdb::PairValues& limits) {
              return pdb::PairTable(to_vector(eps), to_vector(values), to_vector(second), lub,
-                                   tail_c, tail_p, limits);
+                                   tail_c, tail_c2, tail_p, limits);
            }),
            py::arg("eps"), py::arg("values"), py::arg("second"), py::arg("lubrication"),
-           py::arg("tail_c"), py::arg("tail_p"), py::arg("limits"))
+           py::arg("tail_c"), py::arg("tail_c2"), py::arg("tail_p"), py::arg("limits"))
       .def("values",
            [](const pdb::PairTable& t, const CArray& r) {
              const auto* rp = r.data();

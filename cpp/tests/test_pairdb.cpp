@@ -27,14 +27,16 @@ pdb::PairTable make_table() {
       m.push_back(cubic2(j, std::log(e)));
     }
   }
-  pdb::PairValues lub, c, p, lim;
+  pdb::PairValues lub, c, c2, p, lim;
   for (int j = 0; j < pdb::kFunctions; ++j) {
     lub[j] = 0.5 * j;
     lim[j] = j == 0 ? 4.0 * M_PI : 0.0;
-    p[j] = 1.0 + 0.1 * j;
-    c[j] = (cubic(j, std::log(eps.back())) - lim[j]) * std::pow(2.0 + eps.back(), p[j]);
+    p[j] = 1.0 + j % 4;
+    c2[j] = 0.3 * j;
+    const double r1 = 2.0 + eps.back();
+    c[j] = (cubic(j, std::log(eps.back())) - lim[j]) * std::pow(r1, p[j]) - c2[j] / (r1 * r1);
   }
-  return pdb::PairTable(eps, v, m, lub, c, p, lim);
+  return pdb::PairTable(eps, v, m, lub, c, c2, p, lim);
 }
 
 }  // namespace
@@ -56,9 +58,13 @@ TEST(PairTable, HandOversAreContinuousAndFollowTheirForms) {
   const auto above = t.values(2.0 + 2 * e1), at1 = t.values(2.0 + e1);
   for (int j = 0; j < pdb::kFunctions; ++j) {
     EXPECT_NEAR(below[j], at0[j] + 0.5 * j * std::log(4.0), 1e-12 * (1 + std::abs(below[j])));
-    const double lim = j == 0 ? 4.0 * M_PI : 0.0, p = 1.0 + 0.1 * j;
-    const double ratio = std::pow((2.0 + e1) / (2.0 + 2 * e1), p);
-    EXPECT_NEAR(above[j] - lim, (at1[j] - lim) * ratio, 1e-12 * (1 + std::abs(above[j])));
+    const double lim = j == 0 ? 4.0 * M_PI : 0.0, p = 1.0 + j % 4, c2 = 0.3 * j;
+    const double r1 = 2.0 + e1, r2 = 2.0 + 2 * e1;
+    const double c = (at1[j] - lim) * std::pow(r1, p) - c2 / (r1 * r1);
+    EXPECT_NEAR(above[j] - lim, c * std::pow(r2, -p) + c2 * std::pow(r2, -p - 2),
+                1e-12 * (1 + std::abs(above[j])));
+    const auto a1 = t.values(r1 * (1 + 1e-12));
+    EXPECT_NEAR(a1[j], at1[j], 1e-9);
     const auto l = t.values(2.0 + e0 * (1 - 1e-12)), h = t.values(2.0 + e0 * (1 + 1e-12));
     EXPECT_NEAR(l[j], h[j], 1e-9);
   }
@@ -83,9 +89,9 @@ TEST(PairTable, RejectsBadInput) {
   EXPECT_THROW(t.values(NAN), std::invalid_argument);
   pdb::PairValues z{};
   EXPECT_THROW(pdb::PairTable({0.1, 0.2, 0.3}, std::vector<double>(66), std::vector<double>(66),
-                              z, z, z, z),
+                              z, z, z, z, z),
                std::invalid_argument);
   EXPECT_THROW(pdb::PairTable({0.1, 0.3, 0.2, 0.4}, std::vector<double>(88),
-                              std::vector<double>(88), z, z, z, z),
+                              std::vector<double>(88), z, z, z, z, z),
                std::invalid_argument);
 }

@@ -9,9 +9,11 @@ Layout of the table, in the gap eps = r - 2 (radius a = 1):
       at eps = 0.01 (still 3-15 % off, approaching them): against a level-8 solve at
       eps = 0.005 the local slope errs by ≤ 1.13e-2, the limit slope by ≤ 2.8e-2
       (benchmarks/results/pairdb_near_contact.txt). Continuous at eps_min by construction.
-  eps > eps_max : X = X_inf + c r^-p, X_inf the solitary limit (4π or 0, squirming.md §1),
-      p the local log-log slope of X - X_inf between the two largest nodes and c chosen so
-      that the tail passes through the last node (continuous).
+  eps > eps_max : X = X_inf + c r^-p + c2 r^-(p+2), X_inf the solitary limit (4π or 0,
+      squirming.md §1), p the integer nearest the log-log slope of X - X_inf between the two
+      largest nodes (the multipole order: 1 for the held squirmer's Stokeslet on its
+      partner), c and c2 through the two largest nodes (continuous). Against BEM solves at
+      r = 14, 20: ≤ 6.4e-4 absolute (a single power: 1.1e-2), docs/pairdb.md.
 Units: F in μaB_n, torque and stresslet in μa²B_n.
 """
 
@@ -53,8 +55,8 @@ LUBRICATION = {
 LIMITS = {n: (4 * _PI if n in ("XF1_1", "YF1_1", "XS2_1", "YS2_1", "ZS2_1") else 0.0)
           for n in NAMES}
 INTERPOLATION = ("not-a-knot cubic spline in ln(eps) between the nodes; below eps_min "
-                 "X(eps_min) + a ln(eps_min/eps), a from the two smallest nodes; above eps_max X_inf + c r^-p through the "
-                 "last node, p from the last two nodes")
+                 "X(eps_min) + a ln(eps_min/eps), a from the two smallest nodes; above eps_max "
+                 "X_inf + c r^-p + c2 r^-(p+2) through the last two nodes, p integer")
 SHIPPED = Path(__file__).with_name("data") / "pairdb.h5"
 REBUILD = "python -m squirmers.pairdb build --out {path}"
 
@@ -146,17 +148,22 @@ class PairDatabase:
         r0, r1 = 2 + self.eps[-2], 2 + self.eps[-1]
         with np.errstate(divide="ignore", invalid="ignore"):
             p = np.log(d0 / d1) / np.log(r1 / r0)
-        # p outside [1, 8] (or a sign change) means no clean power law yet: take p = 1, the
-        # slowest decay of a held squirmer's field (its Stokeslet, docs/pairdb.md).
-        self.tail_p = np.where(np.isfinite(p) & (p >= 1) & (p <= 8), p, 1.0)
-        self.tail_c = d1 * r1 ** self.tail_p
+        # p outside [0.5, 8.5] (or a sign change) means no clean power law yet: take p = 1,
+        # the slowest decay of a held squirmer's field (its Stokeslet, docs/pairdb.md).
+        ok = np.isfinite(p) & (p >= 0.5) & (p <= 8.5)
+        self.tail_p = np.where(ok, np.round(np.where(ok, p, 1.0)), 1.0)
+        a0, a1 = r0 ** -self.tail_p, r1 ** -self.tail_p
+        b0, b1 = a0 / r0**2, a1 / r1**2
+        det = a0 * b1 - a1 * b0
+        self.tail_c = (d0 * b1 - d1 * b0) / det
+        self.tail_c2 = (a0 * d1 - a1 * d0) / det
         # The same table in C++ (cpp/squirmers/pairdb/table.hpp), for the engine.
         from . import _core
 
         self.table = _core.pairdb.PairTable(
             self.eps, np.ascontiguousarray(self.values), np.ascontiguousarray(
-                self.second_derivatives), self.lubrication, self.tail_c, self.tail_p,
-            self.limits)
+                self.second_derivatives), self.lubrication, self.tail_c, self.tail_c2,
+            self.tail_p, self.limits)
 
     def describe(self) -> str:
         lines = [f"pair database {self.path}"]
@@ -176,7 +183,8 @@ class PairDatabase:
         low, high = flat < e0, flat > e1
         out[low] = self.values[0] + np.log(e0 / flat[low])[:, None] * self.lubrication
         rr = 2.0 + flat[high][:, None]
-        out[high] = self.limits + self.tail_c * rr ** (-self.tail_p)
+        out[high] = (self.limits + self.tail_c * rr ** (-self.tail_p)
+                     + self.tail_c2 * rr ** (-self.tail_p - 2))
         return {n: out[:, j].reshape(r.shape) for j, n in enumerate(NAMES)}
 
     def pair(self, x1, x2, e1, e2, B1=1.0, B2=0.0):

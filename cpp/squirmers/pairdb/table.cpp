@@ -10,12 +10,14 @@ namespace squirmers::pairdb {
 
 PairTable::PairTable(std::vector<double> eps, std::vector<double> values,
                      std::vector<double> second, const PairValues& lubrication,
-                     const PairValues& tail_c, const PairValues& tail_p, const PairValues& limits)
+                     const PairValues& tail_c, const PairValues& tail_c2, const PairValues& tail_p,
+                     const PairValues& limits)
     : eps_(std::move(eps)),
       values_(std::move(values)),
       second_(std::move(second)),
       lubrication_(lubrication),
       tail_c_(tail_c),
+      tail_c2_(tail_c2),
       tail_p_(tail_p),
       limits_(limits) {
   const std::size_t n = eps_.size();
@@ -40,7 +42,10 @@ PairValues PairTable::values(double r) const {
     return out;
   }
   if (eps > eps_.back()) {
-    for (int j = 0; j < kFunctions; ++j) out[j] = limits_[j] + tail_c_[j] * std::pow(r, -tail_p_[j]);
+    for (int j = 0; j < kFunctions; ++j) {
+      const double rp = std::pow(r, -tail_p_[j]);
+      out[j] = limits_[j] + (tail_c_[j] + tail_c2_[j] / (r * r)) * rp;
+    }
     return out;
   }
   const double x = std::log(eps);

@@ -5,7 +5,7 @@
 //   eps_min ≤ eps ≤ eps_max: C2 cubic spline in x = ln eps from node values and second
 //     derivatives (both from the file; Python computes the not-a-knot second derivatives);
 //   eps < eps_min: X(eps_min) + a ln(eps_min / eps) (squirming.md §2);
-//   eps > eps_max: X_inf + c r^−p.
+//   eps > eps_max: X_inf + c r^−p + c2 r^−(p+2).
 // Units: F in μaB_n, torque and stresslet in μa²B_n. Evaluation: one binary search + one
 // cubic per function, no allocation.
 #pragma once
@@ -24,10 +24,10 @@ using PairValues = std::array<double, kFunctions>;  // [α = 1 | α = 2]
 class PairTable {
  public:
   // eps: n ≥ 4 increasing gaps; values, second: n × 22 row-major (d²X/d(ln eps)²);
-  // lubrication a, tail_c, tail_p, limits: 22 each. Throws std::invalid_argument.
+  // lubrication a, tail_c, tail_c2, tail_p, limits: 22 each. Throws std::invalid_argument.
   PairTable(std::vector<double> eps, std::vector<double> values, std::vector<double> second,
-            const PairValues& lubrication, const PairValues& tail_c, const PairValues& tail_p,
-            const PairValues& limits);
+            const PairValues& lubrication, const PairValues& tail_c, const PairValues& tail_c2,
+            const PairValues& tail_p, const PairValues& limits);
   // The 22 functions at centre distance r > 2 (in a).
   PairValues values(double r) const;
   double eps_min() const { return eps_.front(); }
@@ -36,7 +36,7 @@ class PairTable {
 
  private:
   std::vector<double> eps_, x_, values_, second_;
-  PairValues lubrication_, tail_c_, tail_p_, limits_;
+  PairValues lubrication_, tail_c_, tail_c2_, tail_p_, limits_;
 };
 
 // Force, torque, stresslet on one sphere of a pair from its 11 functions f (squirming.md §1):
