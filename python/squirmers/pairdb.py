@@ -99,7 +99,7 @@ def _write(path, eps, values, meta):
             f.attrs[k] = v
 
 
-def build(out, level: int = 6, points: int = 21, eps_min: float = 0.01, eps_max: float = 8.0,
+def build(out, level: int = 6, points: int = 25, eps_min: float = 0.01, eps_max: float = 8.0,
           log=sys.stdout):
     """Compute the 22 functions with the BEM on the graded grid and write the HDF5 file
     (rewritten after every node, attribute complete = 0 until the last one)."""
@@ -262,7 +262,7 @@ def main(argv=None) -> int:
     b = sub.add_parser("build", help="compute the database with the BEM")
     b.add_argument("--out", required=True)
     b.add_argument("--level", type=int, default=6)
-    b.add_argument("--points", type=int, default=21)
+    b.add_argument("--points", type=int, default=25)
     b.add_argument("--eps-min", type=float, default=0.01)
     b.add_argument("--eps-max", type=float, default=8.0)
     d = sub.add_parser("describe", help="print the provenance of a database file")
