@@ -1,0 +1,206 @@
+#include "squirmers/assembly/force_balance.hpp"
+
+#include <Eigen/SparseLU>
+#include <chrono>
+#include <limits>
+#include <cmath>
+#include <utility>
+
+#include "squirmers/assembly/gravity.hpp"
+#include "squirmers/assembly/repulsion.hpp"
+#include "squirmers/assembly/resistance_assembly.hpp"
+
+namespace squirmers::assembly {
+
+namespace {
+double seconds_since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+}  // namespace
+
+void Terms::validate() const {
+  core::require_finite("shear_rate", shear_rate);
+  core::require_finite("B1", B1);
+  core::require_finite("B2", B2);
+  core::require_finite("torque", torque);
+  if (!g_hat.allFinite() || std::abs(g_hat.norm() - 1.0) > 1e-12)
+    throw std::invalid_argument(core::concat("g_hat must be a unit vector, got |g_hat| = ",
+                                             g_hat.norm()));
+  core::require_in("alpha1", alpha1, 0.0, 1e300);
+  core::require_greater("alpha2", alpha2, 0.0);
+  if (!(std::isinf(cutoff) && cutoff > 0)) core::require_greater("cutoff", cutoff, 2.0);
+  core::require_in("iterative_tol", iterative_tol, 1e-16, 1e-2);
+}
+
+ForceBalance::ForceBalance(box::Domain domain, Terms terms, ResistanceFunctions resistance,
+                           std::shared_ptr<const SquirmingModel> squirming)
+    : domain_(std::move(domain)),
+      terms_(terms),
+      resistance_(std::move(resistance)),
+      squirming_(std::move(squirming)) {
+  terms_.validate();
+  if (!squirming_) throw std::invalid_argument("squirming model must not be null");
+}
+
+Vec5 ForceBalance::e_inf() const {
+  core::Mat3 e = core::Mat3::Zero();
+  e(0, 1) = e(1, 0) = 0.5 * terms_.shear_rate;
+  return to_vec5(e);
+}
+
+void ForceBalance::solve(box::ConstRefX3 x, box::ConstRefX3 e, double delta, core::RowMatX3& U,
+                         core::RowMatX3& W) {
+  const int n = static_cast<int>(x.rows());
+  ++timings_.calls;
+  auto t0 = std::chrono::steady_clock::now();
+  pairs_ = box::find_pairs(domain_, x, delta, terms_.cutoff);
+  min_gap_ = std::numeric_limits<double>::infinity();
+  for (const auto& p : pairs_) {
+    if (!(p.r > 2.0)) throw OverlapError(p.i, p.j, p.r - 2.0);
+    min_gap_ = std::min(min_gap_, p.r - 2.0);
+  }
+  // Repulsion reaches r = 2 + 745/α2; use a separate shorter list if the cutoff is shorter.
+  box::PairList near;
+  const bool repel = terms_.alpha1 > 0.0;
+  const double range = repulsion_range(terms_.alpha2);
+  if (repel && terms_.cutoff < range)
+    near = box::find_pairs(domain_, x, delta,
+                           domain_.periodic() ? std::min(range, 0.5 * domain_.side()) : range);
+  timings_.pairs += seconds_since(t0);
+
+  t0 = std::chrono::steady_clock::now();
+  rhs_.setZero(6 * n);
+  const bool squirm = terms_.B1 != 0.0 || terms_.B2 != 0.0;
+  if (squirm) squirming_->add(e, pairs_, terms_.B1, terms_.B2, rhs_, nullptr);
+  if (terms_.torque != 0.0) add_gravity_torque(terms_.torque, terms_.g_hat, e, rhs_);
+  if (repel) add_repulsion(terms_.cutoff < range ? near : pairs_, terms_.alpha1, terms_.alpha2,
+                           rhs_);
+  const bool flow = terms_.shear_rate != 0.0;
+  if (!flow && rhs_.isZero(0.0)) {
+    // Nothing drives the particles: U* = 0 exactly, no assembly or solve.
+    U.setZero(n, 3);
+    W.setZero(n, 3);
+    timings_.assembly += seconds_since(t0);
+    return;
+  }
+  const std::vector<ResistanceScalars> f = evaluate_scalars(pairs_, resistance_);
+  if (flow) rhs_ += assemble_phi_E(n, pairs_, f, e_inf());
+  if (!rhs_.allFinite())
+    throw core::SimulationError("non-finite force or torque in the right-hand side");
+
+  switch (terms_.solver) {
+    case SolverKind::Dense:
+      solve_dense(n, f);
+      break;
+    case SolverKind::Sparse:
+      solve_sparse(n, f);
+      break;
+    case SolverKind::Iterative:
+      solve_iterative(n, f);
+      break;
+  }
+  if (!sol_.allFinite()) throw core::SimulationError("non-finite velocity from the solve");
+  U.resize(n, 3);
+  W.resize(n, 3);
+  for (int k = 0; k < n; ++k) {
+    U.row(k) = sol_.segment<3>(6 * k).transpose();
+    W.row(k) = sol_.segment<3>(6 * k + 3).transpose();
+  }
+}
+
+void ForceBalance::solve_dense(int n, const std::vector<ResistanceScalars>& f) {
+  auto t0 = std::chrono::steady_clock::now();
+  assemble_R_dense(n, pairs_, f, dense_);
+  timings_.assembly += seconds_since(t0);
+  t0 = std::chrono::steady_clock::now();
+  bool done = false;
+  if (try_cholesky()) {
+    dense_copy_ = dense_;
+    Eigen::LLT<Eigen::Ref<Eigen::MatrixXd>> llt(dense_copy_);  // factorises in place
+    if (llt.info() == Eigen::Success) {
+      sol_ = llt.solve(rhs_);
+      lu_streak_ = -1;
+      done = true;
+    } else {
+      lu_streak_ = 0;
+    }
+  }
+  if (!done) {
+    // Not positive definite: LU with partial pivoting, and one step of iterative
+    // refinement (R can be ill-conditioned near contact and indefinite).
+    ++timings_.indefinite;
+    const Eigen::PartialPivLU<Eigen::MatrixXd> lu(dense_);
+    sol_ = lu.solve(rhs_);
+    sol_ += lu.solve(rhs_ - dense_ * sol_);
+  }
+  timings_.solve += seconds_since(t0);
+}
+
+bool ForceBalance::try_cholesky() {
+  if (lu_streak_ < 0) return true;
+  return ++lu_streak_ % kCholeskyRetry == 0;
+}
+
+void ForceBalance::solve_sparse(int n, const std::vector<ResistanceScalars>& f) {
+  auto t0 = std::chrono::steady_clock::now();
+  const Eigen::SparseMatrix<double> r = assemble_R_sparse(n, pairs_, f);
+  std::vector<std::pair<int, int>> pattern;
+  pattern.reserve(pairs_.size());
+  for (const auto& p : pairs_) pattern.emplace_back(p.i, p.j);
+  timings_.assembly += seconds_since(t0);
+  t0 = std::chrono::steady_clock::now();
+  if (pattern != pattern_ || sparse_.rows() != r.rows()) {
+    sparse_.analyzePattern(r);
+    pattern_ = std::move(pattern);
+  }
+  bool done = false;
+  if (try_cholesky()) {
+    sparse_.factorize(r);
+    if (sparse_.info() == Eigen::Success) {
+      sol_ = sparse_.solve(rhs_);
+      lu_streak_ = -1;
+      done = true;
+    } else {
+      lu_streak_ = 0;
+    }
+  }
+  if (!done) {
+    // Not positive definite: sparse LU of the full symmetric matrix.
+    ++timings_.indefinite;
+    const Eigen::SparseMatrix<double> full = r.selfadjointView<Eigen::Lower>();
+    Eigen::SparseLU<Eigen::SparseMatrix<double>, Eigen::COLAMDOrdering<int>> lu(full);
+    if (lu.info() != Eigen::Success)
+      throw core::SimulationError("resistance matrix R is singular (sparse LU failed)");
+    sol_ = lu.solve(rhs_);
+  }
+  timings_.solve += seconds_since(t0);
+}
+
+}  // namespace squirmers::assembly
+
+namespace squirmers::assembly {
+
+void ForceBalance::solve_iterative(int n, const std::vector<ResistanceScalars>& f) {
+  auto t0 = std::chrono::steady_clock::now();
+  const Eigen::SparseMatrix<double> r = assemble_R_sparse(n, pairs_, f);
+  timings_.assembly += seconds_since(t0);
+  t0 = std::chrono::steady_clock::now();
+  cg_.setTolerance(terms_.iterative_tol);
+  cg_.setMaxIterations(20 * 6 * n);
+  cg_.compute(r);
+  if (cg_.info() != Eigen::Success)
+    throw core::SimulationError("incomplete Cholesky preconditioner failed");
+  // Warm start from the previous solution (the state changes little between evaluations).
+  if (sol_.size() == rhs_.size())
+    sol_ = cg_.solveWithGuess(rhs_, Eigen::VectorXd(sol_));
+  else
+    sol_ = cg_.solve(rhs_);
+  timings_.iterations += cg_.iterations();
+  if (cg_.info() != Eigen::Success)
+    throw core::SimulationError(core::concat("conjugate gradients did not reach relative residual ",
+                                             terms_.iterative_tol, " in ", cg_.iterations(),
+                                             " iterations (error ", cg_.error(), ")"));
+  timings_.solve += seconds_since(t0);
+}
+
+}  // namespace squirmers::assembly
