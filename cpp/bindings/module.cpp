@@ -12,6 +12,7 @@ void bind_dynamics(py::module_& m);
 void bind_bem(py::module_& m);
 void bind_resistance(py::module_& m);
 void bind_stress(py::module_& m);
+void bind_pairdb(py::module_& m);
 
 PYBIND11_MODULE(_core, m) {
   m.doc() = "squirmers C++ core (see ARCHITECTURE.md)";
@@ -22,4 +23,5 @@ PYBIND11_MODULE(_core, m) {
   bind_bem(m);
   bind_resistance(m);
   bind_stress(m);
+  bind_pairdb(m);
 }
