@@ -40,11 +40,11 @@ def machine() -> str:
 
 
 def run_one(scene: squirmers.Scene, t_end: float, sample_every: int, state_every: int,
-            chunk: float = 5.0):
+            chunk: float = 5.0, pair_database=None):
     """The run in chunks of ``chunk`` time units, so that a failed step keeps the samples
     before it. Returns (record, wall seconds, failure message or '')."""
     t0 = time.time()
-    rh = Rheometer(scene)
+    rh = Rheometer(scene, pair_database)
     parts, failure = [], ""
     t = 0.0
     while t < t_end - 1e-9:
@@ -84,6 +84,8 @@ def main() -> None:
     ap.add_argument("--sample-every", type=int, default=10)
     ap.add_argument("--state-every", type=int, default=10)
     ap.add_argument("--out", required=True)
+    ap.add_argument("--pairdb", action="store_true",
+                    help="pair squirming from the shipped squirmer pair database")
     ap.add_argument("--reuse", action="store_true",
                     help="load a seed's .npz from an earlier run of the same command if present")
     args = ap.parse_args()
@@ -96,7 +98,8 @@ def main() -> None:
     out = pathlib.Path(args.out)
     out.parent.mkdir(parents=True, exist_ok=True)
     cmd = ["python benchmarks/shear_runs.py", args.scene, "--seeds",
-           *map(str, args.seeds), "--t-end", str(args.t_end), "--out", args.out]
+           *map(str, args.seeds), "--t-end", str(args.t_end), "--out", args.out,
+           *(["--pairdb"] if args.pairdb else [])]
     lines = [f"# {' '.join(cmd)}",
              f"# machine: {machine()}; scene: {json.dumps(base)}",
              f"# t = 0...{args.t_end}, averages over t >= {args.t_from}, sample every "
@@ -105,6 +108,13 @@ def main() -> None:
              "# squirming model: solitary (no pair squirming interactions; database not yet "
              "available)" if base.get("Sq", 0) else "# inert spheres: complete physics of "
              "the engine"]
+    db = None
+    if args.pairdb:
+        from squirmers import pairdb
+
+        db = pairdb.load()
+        lines[3] = ("# squirming model: pairwise superposition over the squirmer pair database "
+                    f"({db.path.name}, squirming.md §3)")
     tables, recs = [], []
     for seed in args.seeds:
         scene = squirmers.Scene.from_dict({**base, "seed": seed})
@@ -113,7 +123,7 @@ def main() -> None:
             rec, wall, failure = RheologyRecord.load(saved), math.nan, ""
         else:
             rec, wall, failure = run_one(scene, args.t_end, args.sample_every,
-                                         args.state_every)
+                                         args.state_every, pair_database=db)
         if failure:
             lines.append(f"\n## seed {seed}: STOPPED at t = {rec.t[-1]:.3f}: {failure}")
         rec.save(saved)

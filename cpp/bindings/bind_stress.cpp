@@ -5,8 +5,11 @@
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
+#include <memory>
 #include <string>
 
+#include "squirmers/assembly/default_resistance.hpp"
+#include "squirmers/pairdb/table.hpp"
 #include "squirmers/stress/rheometer.hpp"
 
 namespace py = pybind11;
@@ -74,6 +77,14 @@ void bind_stress(py::module_& m) {
 
   py::class_<Rheometer>(s, "Rheometer")
       .def(py::init<dynamics::Scene>(), py::arg("scene"))
+      // Pair squirming (squirming.md §3) from the squirmer pair database's C++ table.
+      .def(py::init([](dynamics::Scene scene, const pairdb::PairTable& table) {
+             auto pairs = std::make_shared<assembly::PairSquirming>(
+                 [table](double r) -> assembly::SquirmPairValues { return table.values(r); });
+             return std::make_unique<Rheometer>(std::move(scene), assembly::default_resistance(),
+                                                pairs);
+           }),
+           py::arg("scene"), py::arg("pair_table"))
       .def(
           "run",
           [](Rheometer& r, double t_end, long sample_every, long state_every) {

@@ -191,11 +191,17 @@ class RheologyRecord:
 
 
 class Rheometer:
-    """A Simulation of ``scene`` with the stress sampled during the run."""
+    """A Simulation of ``scene`` with the stress sampled during the run. Squirming: the
+    solitary model, or with ``pair_database`` (``squirmers.pairdb.load()``) the pairwise
+    superposition of squirming.md §3 over the database's 22 functions (forces, torques and
+    stresslets)."""
 
-    def __init__(self, scene: Scene):
+    def __init__(self, scene: Scene, pair_database=None):
         self._scene = scene
-        self._cpp_obj = _core.stress.Rheometer(scene.to_core())
+        if pair_database is None:
+            self._cpp_obj = _core.stress.Rheometer(scene.to_core())
+        else:
+            self._cpp_obj = _core.stress.Rheometer(scene.to_core(), pair_database.table)
 
     @property
     def scene(self) -> Scene:
