@@ -53,6 +53,8 @@ def run_one(scene: squirmers.Scene, t_end: float, sample_every: int, state_every
             rec = rh.run(t, sample_every, state_every)
         except RuntimeError as ex:
             failure = str(ex)
+            if not parts:
+                raise
             break
         parts.append(rec if not parts else _drop_first(rec))
         print(f"t = {t:g}: wall {time.time() - t0:.0f} s", flush=True)

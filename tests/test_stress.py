@@ -158,3 +158,25 @@ def test_offset_is_the_engine_lees_edwards_offset():
     assert ev.offset(2.5) == pytest.approx(math.fmod(sc.side * 2.5, sc.side), abs=1e-12)
     assert StressEvaluator(squirmers.Scene(n=8, c=0.05, Sq=math.inf)).offset(2.5) == 0.0
     assert StressEvaluator(squirmers.Scene(n=1, domain="unbounded")).offset(2.5) == 0.0
+
+
+def test_pair_squirming_from_the_database():
+    # With the pair database, the squirmers' held stresslets S_sq of a pair in still fluid
+    # are the database's pair moments (squirming.md §3; python pairdb.pair: scipy's spline
+    # and numpy moments vs the C++ table and assembly; measured 5e-16 of the moments, so
+    # 1e-12 leaves room for rounding only).
+    # One squirmer alone: exactly the solitary model.
+    pairdb = pytest.importorskip("squirmers.pairdb")
+    db = pairdb.load()
+    x = np.array([[0.0, 0.0, 0.0], [2.3, 0.4, -0.2]])
+    e = np.array([[0.6, 0.8, 0.0], [0.0, -0.6, 0.8]])
+    sc = squirmers.Scene(n=2, c=0.01, domain="unbounded", Sq=math.inf, beta=5.0,
+                         initial="explicit", positions=x, orientations=e)
+    p = Rheometer(sc, db).stress()
+    (_, _, s1), (_, _, s2) = db.pair(x[0], x[1], e[0], e[1], B1=1.0, B2=5.0)
+    scale = np.abs(s1).max()
+    np.testing.assert_allclose(p.squirm[0], s1, atol=1e-12 * scale)
+    np.testing.assert_allclose(p.squirm[1], s2, atol=1e-12 * scale)
+    one = squirmers.Scene(n=1, c=0.01, domain="unbounded", Sq=1.0, beta=5.0,
+                          initial="explicit", positions=x[:1], orientations=e[:1])
+    np.testing.assert_array_equal(Rheometer(one, db).stress().total, Rheometer(one).stress().total)
