@@ -48,7 +48,8 @@ def appendix_figures() -> None:
 
 def shear_figures() -> None:
     runs = {"inert": RES / "shear_inert.seed1.npz",
-            "Sq = 1, beta = 5 (solitary squirming)": RES / "shear_squirmer.seed1.npz"}
+            "Sq = 1, beta = 5 (solitary squirming)": RES / "shear_squirmer.seed1.npz",
+            "Sq = 1, beta = 5 (pair database)": RES / "shear_squirmer_pairdb.seed1.npz"}
     recs = {k: RheologyRecord.load(p) for k, p in runs.items() if p.exists()}
     if not recs:
         return
@@ -59,7 +60,7 @@ def shear_figures() -> None:
     analysis.plot_stress_contributions(tabs).savefig(OUT / "shear_contributions.png", dpi=110,
                                                      bbox_inches="tight")
     for k, r in recs.items():
-        if k != "inert":
+        if "pair database" in k:
             sel = r.state_t >= 20.0
             fig = analysis.plot_orientation_distribution(
                 {f"theta_{a}": analysis.orientation_distribution(r.orientations[sel], i, 12)
