@@ -11,6 +11,7 @@ void bind_box(py::module_& m);
 void bind_dynamics(py::module_& m);
 void bind_bem(py::module_& m);
 void bind_resistance(py::module_& m);
+void bind_stress(py::module_& m);
 void bind_pairdb(py::module_& m);
 
 PYBIND11_MODULE(_core, m) {
@@ -21,5 +22,6 @@ PYBIND11_MODULE(_core, m) {
   bind_dynamics(m);
   bind_bem(m);
   bind_resistance(m);
+  bind_stress(m);
   bind_pairdb(m);
 }
