@@ -23,6 +23,7 @@ include(FindDependencies)
 # The core library: every area under cpp/squirmers/<area>/ (namespace squirmers::<area>).
 file(GLOB_RECURSE SQUIRMERS_CORE_SOURCES CONFIGURE_DEPENDS
      ${CMAKE_CURRENT_SOURCE_DIR}/cpp/squirmers/*.cpp)
+list(FILTER SQUIRMERS_CORE_SOURCES EXCLUDE REGEX "/cpp/squirmers/io/")  # needs HDF5: below
 add_library(squirmers_core STATIC ${SQUIRMERS_CORE_SOURCES})
 target_include_directories(squirmers_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/cpp)
 target_link_libraries(squirmers_core PUBLIC Eigen3::Eigen)
@@ -38,6 +39,29 @@ if(SQUIRMERS_PYTHON)
   pybind11_add_module(_core ${SQUIRMERS_BINDING_SOURCES})
   target_link_libraries(_core PRIVATE squirmers_core)
   install(TARGETS _core LIBRARY DESTINATION squirmers)
+endif()
+
+# The run-file library (cpp/squirmers/io/, HDF5 C library) and the standalone executable
+# squirmers-run, when HDF5 is found; pip installs it next to the `squirmers` script.
+find_package(HDF5 COMPONENTS C QUIET)
+if(HDF5_FOUND)
+  file(GLOB SQUIRMERS_IO_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cpp/squirmers/io/*.cpp)
+  add_library(squirmers_io STATIC ${SQUIRMERS_IO_SOURCES})
+  target_include_directories(squirmers_io PUBLIC ${HDF5_INCLUDE_DIRS})
+  target_compile_definitions(squirmers_io PUBLIC ${HDF5_DEFINITIONS})
+  target_link_libraries(squirmers_io PUBLIC squirmers_core ${HDF5_C_LIBRARIES})
+  target_compile_options(squirmers_io PRIVATE -Wall -Wextra)
+  add_executable(squirmers-run ${CMAKE_CURRENT_SOURCE_DIR}/cpp/apps/squirmers_run.cpp)
+  target_link_libraries(squirmers-run PRIVATE squirmers_io)
+  if(SKBUILD)
+    install(TARGETS squirmers-run RUNTIME DESTINATION ${SKBUILD_SCRIPTS_DIR})
+  else()
+    install(TARGETS squirmers-run RUNTIME DESTINATION bin)
+  endif()
+else()
+  message(STATUS "squirmers: HDF5 C library not found: squirmers-run (the standalone executable) "
+                 "is not built. Install it (Debian/Ubuntu: apt-get install libhdf5-dev) and "
+                 "rebuild; the Python driver `squirmers run` works without it.")
 endif()
 
 option(SQUIRMERS_BENCHMARKS "Build the C++ benchmarks benchmarks/*.cpp" OFF)

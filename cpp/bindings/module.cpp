@@ -10,6 +10,7 @@ namespace py = pybind11;
 void bind_resistance(py::module_& m);
 void bind_box(py::module_& m);
 void bind_dynamics(py::module_& m);
+void bind_run(py::module_& m);
 
 PYBIND11_MODULE(_core, m) {
   m.doc() = "squirmers C++ core (see ARCHITECTURE.md)";
@@ -18,4 +19,5 @@ PYBIND11_MODULE(_core, m) {
   bind_resistance(m);
   bind_box(m);
   bind_dynamics(m);
+  bind_run(m);
 }

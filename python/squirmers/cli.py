@@ -1,4 +1,15 @@
-"""Command line: python -m squirmers <subcommand>. Each subcommand is one small function."""
+"""Command line: squirmers <subcommand> (also python -m squirmers). One function each.
+
+    squirmers run SCENE.toml -o RUN.h5      run a scene into a run file (progress on stderr)
+    squirmers run --resume RUN.h5           continue an interrupted run
+    squirmers run SCENE.toml -o RUN.h5 --prepare   write the run file only (for squirmers-run)
+    squirmers analyze RUN.h5 [--figures DIR]       summary table (and figures)
+    squirmers scan SCAN.toml -o DIR [--workers N | --dask ADDRESS]
+    squirmers db                            the squirmer pair database (a later issue)
+    squirmers selfcheck                     resistance functions against the reference
+
+Exit status: 0 success, 1 the simulation stopped (overlap, non-finite value), 2 bad input.
+"""
 
 from __future__ import annotations
 
@@ -27,16 +38,108 @@ def _selfcheck(args: argparse.Namespace) -> int:
     return 0 if ok else 1
 
 
-def main(argv: list[str] | None = None) -> int:
-    parser = argparse.ArgumentParser(prog="squirmers", description=__doc__)
+def _run(args: argparse.Namespace) -> int:
+    from . import driver, runfile, scene_file
+
+    if args.resume:
+        if args.scene or args.output:
+            raise ValueError("run --resume RUN.h5 takes no scene and no -o")
+        path = args.resume
+    else:
+        if not args.scene or not args.output:
+            raise ValueError("run needs a scene file and -o RUN.h5 (or --resume RUN.h5)")
+        spec = scene_file.load(args.scene)
+        driver.prepare(spec, args.output, overwrite=args.force)
+        path = args.output
+        if args.prepare:
+            print(f"prepared {path}: run it with `squirmers-run {path}` or "
+                  f"`squirmers run --resume {path}`")
+            return 0
+    with runfile.RunFile(path) as f:
+        spec = f.spec
+        restart = f.restart()
+    t_start = 0.0 if restart is None else float(restart[0]["t"])
+    progress = None if args.quiet else driver.Progress(spec.run.t_end, t_start)
+    frames = driver.execute(path, progress=progress)
+    print(f"{path}: {frames} frames, t = 0-{spec.run.t_end:g}")
+    return 0
+
+
+def _analyze(args: argparse.Namespace) -> int:
+    from . import summary
+
+    print(summary.describe(args.runfile))
+    if args.figures:
+        for p in summary.plot(args.runfile, args.figures):
+            print(f"wrote {p}")
+    return 0
+
+
+def _scan(args: argparse.Namespace) -> int:
+    from . import scan
+
+    result = scan.run_scan(scan.load(args.scan), args.output, workers=args.workers,
+                           dask=args.dask, plots=not args.no_plots)
+    print(f"wrote {result.table} ({len(result.rows)} runs)")
+    for p in result.plots:
+        print(f"wrote {p}")
+    return 0
+
+
+def _db(args: argparse.Namespace) -> int:
+    raise ValueError("db: not available yet: the pair database issue (squirming interactions "
+                     "between pairs) has not landed; runs use the solitary squirming model "
+                     "and record it in /parameters/database")
+
+
+def _parser() -> argparse.ArgumentParser:
+    parser = argparse.ArgumentParser(prog="squirmers", description=__doc__,
+                                     formatter_class=argparse.RawDescriptionHelpFormatter)
     sub = parser.add_subparsers(dest="command", required=True)
     p = sub.add_parser("selfcheck",
                        help="two-sphere resistance functions vs Jeffrey & Onishi (1984)")
     p.add_argument("--exact", action="store_true",
                    help="use the reference instead of the fast evaluator")
     p.set_defaults(func=_selfcheck)
-    args = parser.parse_args(argv)
-    return args.func(args)
+
+    p = sub.add_parser("run", help="run a scene file into a run file, or resume one")
+    p.add_argument("scene", nargs="?", help="scene file (TOML)")
+    p.add_argument("-o", "--output", help="run file to write (HDF5)")
+    p.add_argument("--resume", metavar="RUN.h5", help="continue this run file")
+    p.add_argument("--force", action="store_true", help="overwrite an existing run file")
+    p.add_argument("--prepare", action="store_true",
+                   help="only write the run file (then run it with squirmers-run)")
+    p.add_argument("-q", "--quiet", action="store_true", help="no progress on stderr")
+    p.set_defaults(func=_run)
+
+    p = sub.add_parser("analyze", help="summary table and figures of a run file")
+    p.add_argument("runfile")
+    p.add_argument("--figures", metavar="DIR", help="write figures (PNG) into DIR")
+    p.set_defaults(func=_analyze)
+
+    p = sub.add_parser("scan", help="run a grid or list of scenes, tabulate and plot")
+    p.add_argument("scan", help="scan file (TOML)")
+    p.add_argument("-o", "--output", required=True, help="output folder")
+    p.add_argument("--workers", type=int, default=None, help="local processes (default: CPUs)")
+    p.add_argument("--dask", metavar="ADDRESS", help="Dask scheduler address (tcp://host:port)")
+    p.add_argument("--no-plots", action="store_true", help="table only")
+    p.set_defaults(func=_scan)
+
+    p = sub.add_parser("db", help="build and describe the squirmer pair database")
+    p.set_defaults(func=_db)
+    return parser
+
+
+def main(argv: list[str] | None = None) -> int:
+    args = _parser().parse_args(argv)
+    try:
+        return args.func(args)
+    except ValueError as exc:
+        print(f"squirmers {args.command}: error: {exc}", file=sys.stderr)
+        return 2
+    except RuntimeError as exc:  # squirmers.SimulationError: the run cannot go on
+        print(f"squirmers {args.command}: simulation stopped: {exc}", file=sys.stderr)
+        return 1
 
 
 if __name__ == "__main__":

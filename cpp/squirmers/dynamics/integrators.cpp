@@ -157,4 +157,41 @@ bool DormandPrince54::step(VectorXd& y, double& t, double t_end) {
   }
 }
 
+// ---------------------------------------------------------------- memory (restarts)
+
+IntegratorMemory AdamsBashforth4::memory() const {
+  IntegratorMemory m;
+  m.scalars = {t0_, static_cast<double>(n_)};
+  m.vectors.assign(history_.begin(), history_.end());
+  return m;
+}
+
+void AdamsBashforth4::restore(const IntegratorMemory& m) {
+  if (m.scalars.size() != 2 || m.vectors.size() > 4 || m.scalars[1] < 0)
+    throw std::invalid_argument(core::concat("AB4 memory must hold 2 scalars and at most 4 ",
+                                             "vectors, got ", m.scalars.size(), " and ",
+                                             m.vectors.size()));
+  t0_ = m.scalars[0];
+  n_ = static_cast<long>(m.scalars[1]);
+  history_.assign(m.vectors.begin(), m.vectors.end());
+}
+
+IntegratorMemory DormandPrince54::memory() const {
+  IntegratorMemory m;
+  m.scalars = {h_, have_k1_ ? 1.0 : 0.0};
+  if (have_k1_) m.vectors.push_back(k1_);
+  return m;
+}
+
+void DormandPrince54::restore(const IntegratorMemory& m) {
+  const bool k1 = m.scalars.size() == 2 && m.scalars[1] != 0.0;
+  if (m.scalars.size() != 2 || !(m.scalars[0] > 0.0) || m.vectors.size() != (k1 ? 1u : 0u))
+    throw std::invalid_argument(core::concat("Dormand-Prince memory must hold 2 scalars (step > 0,",
+                                             " k1 flag) and k1 if flagged, got ", m.scalars.size(),
+                                             " scalars and ", m.vectors.size(), " vectors"));
+  h_ = m.scalars[0];
+  have_k1_ = k1;
+  if (k1) k1_ = m.vectors[0];
+}
+
 }  // namespace squirmers::dynamics

@@ -11,6 +11,7 @@
 
 #include <deque>
 #include <functional>
+#include <vector>
 
 #include <Eigen/Core>
 
@@ -21,6 +22,14 @@ using RhsFunction = std::function<void(const Eigen::VectorXd& y, double t, Eigen
 // Maps y onto the constraint (unit orientations) in place.
 using ProjectFunction = std::function<void(Eigen::VectorXd& y)>;
 
+// The integrator's memory, for exact restarts (checkpoints): scalars and 6N-vectors whose
+// meaning belongs to the scheme. AB4: {t0, steps since reset} and the last ≤ 4 right-hand
+// sides, newest first. DoPri5: {next trial step, k1 valid} and k1 when valid.
+struct IntegratorMemory {
+  std::vector<double> scalars;
+  std::vector<Eigen::VectorXd> vectors;
+};
+
 class Integrator {
  public:
   Integrator(RhsFunction rhs, ProjectFunction project);
@@ -30,6 +39,9 @@ class Integrator {
   // Advance (y, t) by one step ending at or before t_end. Returns false, changing nothing,
   // when no step fits (fixed step: less than one step left; adaptive: t ≥ t_end).
   virtual bool step(Eigen::VectorXd& y, double& t, double t_end) = 0;
+  // Save and restore the memory; restore() throws std::invalid_argument if it does not fit.
+  virtual IntegratorMemory memory() const = 0;
+  virtual void restore(const IntegratorMemory& m) = 0;
   long evaluations() const { return evaluations_; }
   long rejected() const { return rejected_; }
 
@@ -46,6 +58,8 @@ class AdamsBashforth4 final : public Integrator {
   AdamsBashforth4(RhsFunction rhs, ProjectFunction project, double dt);
   void reset() override;
   bool step(Eigen::VectorXd& y, double& t, double t_end) override;
+  IntegratorMemory memory() const override;
+  void restore(const IntegratorMemory& m) override;
 
  private:
   double dt_;
@@ -59,6 +73,8 @@ class DormandPrince54 final : public Integrator {
   DormandPrince54(RhsFunction rhs, ProjectFunction project, double first_step, double tol);
   void reset() override;
   bool step(Eigen::VectorXd& y, double& t, double t_end) override;
+  IntegratorMemory memory() const override;
+  void restore(const IntegratorMemory& m) override;
   double next_step() const { return h_; }
 
  private:

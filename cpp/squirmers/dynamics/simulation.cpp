@@ -148,4 +148,25 @@ Trajectory Simulation::advance(double t_end, long record_every) {
   return out;
 }
 
+Checkpoint Simulation::checkpoint() const {
+  return {state(), integrator_->memory(), min_gap_seen_};
+}
+
+void Simulation::restore(const Checkpoint& c) {
+  if (c.state.x.rows() != n_ || c.state.e.rows() != n_)
+    throw std::invalid_argument(core::concat("checkpoint: positions and orientations must have ",
+                                             n_, " rows, got ", c.state.x.rows(), " and ",
+                                             c.state.e.rows()));
+  for (const auto& v : c.integrator.vectors)
+    if (v.size() != 6 * n_)
+      throw std::invalid_argument(core::concat("checkpoint: integrator vectors must have length ",
+                                               6 * n_, ", got ", v.size()));
+  integrator_->restore(c.integrator);
+  MapX3(y_.data(), n_, 3) = c.state.x;
+  MapX3(y_.data() + 3 * n_, n_, 3) = c.state.e;
+  t_ = c.state.t;
+  step_ = c.state.step;
+  min_gap_seen_ = c.min_gap_seen;
+}
+
 }  // namespace squirmers::dynamics

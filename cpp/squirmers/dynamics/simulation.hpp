@@ -34,6 +34,14 @@ struct Trajectory {
   std::vector<double> min_gap;
 };
 
+// Everything a run needs to continue exactly as if it had not stopped: the state, the
+// integrator's memory and the smallest gap seen (dynamics::Simulation::checkpoint()).
+struct Checkpoint {
+  State state;
+  IntegratorMemory integrator;
+  double min_gap_seen = 0.0;
+};
+
 class Simulation {
  public:
   // With the default inert resistance functions and no squirming interactions
@@ -48,6 +56,12 @@ class Simulation {
   // Positions (N, 3), orientations (N, 3, normalised here) and time. Throws
   // std::invalid_argument for wrong shapes, non-finite values or overlapping spheres.
   void set_state(box::ConstRefX3 x, box::ConstRefX3 e, double t);
+  // Exact restarts: continuing after restore(checkpoint()) gives the same numbers, bit for
+  // bit, as not stopping (dense and sparse solvers; the iterative solver's warm start is
+  // not saved, so it agrees to solver_tol). restore() throws std::invalid_argument for a
+  // checkpoint of the wrong size or integrator.
+  Checkpoint checkpoint() const;
+  void restore(const Checkpoint& c);
   // The image of every position inside [0, L)³ (periodic) or the positions (unbounded).
   core::RowMatX3 wrapped_positions() const;
 

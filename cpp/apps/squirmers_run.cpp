@@ -1,0 +1,104 @@
+// squirmers-run RUN.h5: run or resume a run file prepared by `squirmers run --prepare` (or
+// left by an interrupted `squirmers run`), without Python, with the same engine and frame
+// loop (run::Runner) as the Python driver, so it writes the same numbers.
+//
+// Exit status: 0 done, 1 the simulation stopped (overlap, non-finite value), 2 bad input
+// (not a run file, invalid scene, database mismatch, unwritable file).
+#include <chrono>
+#include <cstdio>
+#include <cstring>
+#include <exception>
+#include <stdexcept>
+#include <string>
+
+#include "squirmers/core/errors.hpp"
+#include "squirmers/io/run_file.hpp"
+#include "squirmers/run/identity.hpp"
+#include "squirmers/run/runner.hpp"
+
+using namespace squirmers;
+
+namespace {
+
+int usage() {
+  std::fprintf(stderr,
+               "usage: squirmers-run [--quiet] RUN.h5\n"
+               "  Runs or resumes the run file RUN.h5 (prepared with `squirmers run SCENE -o RUN.h5"
+               " --prepare`).\n");
+  return 2;
+}
+
+// One progress line per second of wall time: simulated time, rate, time left.
+class Progress {
+ public:
+  Progress(double t_end, bool quiet) : t_end_(t_end), quiet_(quiet), start_(clock::now()), last_(start_) {}
+  void update(double t, double t0, bool final) {
+    if (quiet_) return;
+    const auto now = clock::now();
+    if (!final && std::chrono::duration<double>(now - last_).count() < 1.0) return;
+    last_ = now;
+    const double wall = std::chrono::duration<double>(now - start_).count();
+    const double rate = wall > 0 ? (t - t0) / wall : 0.0;
+    const double left = rate > 0 ? (t_end_ - t) / rate : 0.0;
+    std::fprintf(stderr, "t = %.6g / %.6g (%5.1f%%)  %.3g time units/s  %.0f s left\n", t, t_end_,
+                 100.0 * t / t_end_, rate, left);
+  }
+
+ private:
+  using clock = std::chrono::steady_clock;
+  double t_end_;
+  bool quiet_;
+  clock::time_point start_, last_;
+};
+
+int run_file(const std::string& path, bool quiet) {
+  io::RunFile file(path);
+  for (const auto& [key, here] :
+       {std::pair<std::string, std::string>{"resistance", run::resistance_identity()},
+        {"squirming_model", run::squirming_identity()}}) {
+    const std::string there = file.database(key);
+    if (there != here)
+      throw std::invalid_argument(path + ": database " + key + " is '" + there +
+                                  "' but this build has '" + here + "'");
+  }
+  run::Runner runner(file.scene(), file.settings());
+  if (const auto r = file.restart()) {
+    file.truncate(r->frame + 1);
+    runner.restore(r->checkpoint, r->frame);
+  } else {
+    file.truncate(0);
+  }
+  const long every = runner.settings().restart_every;
+  const double t0 = runner.simulation().state().t;
+  Progress progress(runner.settings().t_end, quiet);
+  while (!runner.done()) {
+    const run::Frame f = runner.next_frame();
+    file.append(f);
+    if (f.index % every == 0 || runner.done()) file.write_restart(runner.simulation().checkpoint(), f.index);
+    progress.update(f.t, t0, runner.done());
+  }
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  bool quiet = false;
+  std::string path;
+  for (int i = 1; i < argc; ++i) {
+    if (std::strcmp(argv[i], "--quiet") == 0) quiet = true;
+    else if (std::strcmp(argv[i], "-h") == 0 || std::strcmp(argv[i], "--help") == 0) return usage(), 0;
+    else if (path.empty()) path = argv[i];
+    else return usage();
+  }
+  if (path.empty()) return usage();
+  try {
+    return run_file(path, quiet);
+  } catch (const core::SimulationError& e) {
+    std::fprintf(stderr, "squirmers-run: simulation stopped: %s\n", e.what());
+    return 1;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "squirmers-run: %s\n", e.what());
+    return 2;
+  }
+}

@@ -1,0 +1,254 @@
+#include "squirmers/io/run_file.hpp"
+
+#include <algorithm>
+#include <array>
+#include <stdexcept>
+
+#include "squirmers/core/errors.hpp"
+
+namespace squirmers::io {
+
+namespace {
+constexpr std::int64_t kFormatVersion = 1;
+
+// Time-dependent elements (H5MD: value/step/time) a run file may hold.
+const std::array<const char*, 7> kElements = {
+    "particles/all/position",  "particles/all/image",         "particles/all/orientation",
+    "particles/all/box/edges", "observables/min_gap",         "observables/lees_edwards_offset",
+    "observables/polar_order"};
+
+dynamics::DomainType domain_from(const std::string& s) {
+  if (s == "periodic") return dynamics::DomainType::Periodic;
+  if (s == "unbounded") return dynamics::DomainType::Unbounded;
+  throw std::invalid_argument("scene domain must be periodic or unbounded, got " + s);
+}
+dynamics::InitialType initial_from(const std::string& s) {
+  if (s == "random") return dynamics::InitialType::Random;
+  if (s == "lattice") return dynamics::InitialType::Lattice;
+  if (s == "explicit") return dynamics::InitialType::Explicit;
+  throw std::invalid_argument("scene initial must be random, lattice or explicit, got " + s);
+}
+dynamics::IntegratorType integrator_from(const std::string& s) {
+  if (s == "ab4") return dynamics::IntegratorType::AB4;
+  if (s == "dopri5") return dynamics::IntegratorType::DoPri5;
+  throw std::invalid_argument("scene integrator must be ab4 or dopri5, got " + s);
+}
+dynamics::SolverChoice solver_from(const std::string& s) {
+  if (s == "auto") return dynamics::SolverChoice::Auto;
+  if (s == "dense") return dynamics::SolverChoice::Dense;
+  if (s == "sparse") return dynamics::SolverChoice::Sparse;
+  if (s == "iterative") return dynamics::SolverChoice::Iterative;
+  throw std::invalid_argument("scene solver must be auto, dense, sparse or iterative, got " + s);
+}
+
+std::optional<double> optional_attr(hid_t g, const char* name) {
+  if (!has_attr(g, name)) return std::nullopt;
+  return read_attr_double(g, name);
+}
+
+core::RowMatX3 read_x3(hid_t loc, const std::string& path) {
+  Handle d = open_dataset(loc, path);
+  const auto dims = shape(d);
+  if (dims.size() != 2 || dims[1] != 3) throw std::runtime_error(path + " must have shape (n, 3)");
+  const auto v = read_doubles(d);
+  return Eigen::Map<const core::RowMatX3>(v.data(), static_cast<Eigen::Index>(dims[0]), 3);
+}
+
+void append_element(hid_t file, const std::string& path, hid_t memtype, const void* value,
+                    long step, double t) {
+  Handle v = open_dataset(file, path + "/value");
+  append_row(v, memtype, value);
+  Handle s = open_dataset(file, path + "/step");
+  const std::int64_t st = step;
+  append_row(s, H5T_NATIVE_INT64, &st);
+  Handle tm = open_dataset(file, path + "/time");
+  append_row(tm, H5T_NATIVE_DOUBLE, &t);
+}
+}  // namespace
+
+RunFile::RunFile(const std::string& path) : path_(path) {
+  H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);  // errors are reported by exceptions
+  if (H5Fis_hdf5(path.c_str()) <= 0)
+    throw std::runtime_error(path + ": not a readable HDF5 file (missing, unreadable or corrupt)");
+  const hid_t f = H5Fopen(path.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
+  if (f < 0) throw std::runtime_error(path + ": cannot be opened for writing (permissions, or corrupt)");
+  file_ = Handle(f, "opening " + path);
+  if (!has_attr(file_, "squirmers_run_file"))
+    throw std::runtime_error(path + ": not a squirmers run file (no squirmers_run_file attribute)");
+  const auto version = read_attr_int(file_, "squirmers_run_file");
+  if (version != kFormatVersion)
+    throw std::runtime_error(core::concat(path, ": run file format ", version, ", this build reads ",
+                                          kFormatVersion));
+  for (const char* g : {"parameters/scene", "parameters/run", "restart"})
+    if (!exists(file_, g)) throw std::runtime_error(path + ": run file lacks /" + g);
+  Handle scene = open_group(file_, "parameters/scene");
+  n_ = read_attr_int(scene, "n");
+}
+
+dynamics::Scene RunFile::scene() const {
+  Handle g = open_group(file_, "parameters/scene");
+  dynamics::Scene s;
+  s.n = static_cast<int>(read_attr_int(g, "n"));
+  s.c = read_attr_double(g, "c");
+  s.domain = domain_from(read_attr_string(g, "domain"));
+  s.Sq = read_attr_double(g, "Sq");
+  s.beta = read_attr_double(g, "beta");
+  s.G_bh = optional_attr(g, "G_bh");
+  s.G_bh_shear = optional_attr(g, "G_bh_shear");
+  const auto gravity = read_attr_doubles(g, "gravity");
+  if (gravity.size() != 3) throw std::runtime_error("scene gravity must be a 3-vector");
+  s.gravity = core::Vec3(gravity[0], gravity[1], gravity[2]);
+  s.J_sh = optional_attr(g, "J_sh");
+  s.J_sq = optional_attr(g, "J_sq");
+  s.alpha2 = read_attr_double(g, "alpha2");
+  const auto seed = read_attr_int(g, "seed");
+  if (seed < 0) throw std::runtime_error("scene seed must be >= 0");
+  s.seed = static_cast<std::uint64_t>(seed);
+  s.initial = initial_from(read_attr_string(g, "initial"));
+  s.initial_min_gap = read_attr_double(g, "initial_min_gap");
+  if (exists(file_, "parameters/scene/positions")) s.positions = read_x3(file_, "parameters/scene/positions");
+  if (exists(file_, "parameters/scene/orientations"))
+    s.orientations = read_x3(file_, "parameters/scene/orientations");
+  s.integrator = integrator_from(read_attr_string(g, "integrator"));
+  s.dt = read_attr_double(g, "dt");
+  s.tol = read_attr_double(g, "tol");
+  s.cutoff = read_attr_double(g, "cutoff");
+  s.solver = solver_from(read_attr_string(g, "solver"));
+  s.solver_tol = read_attr_double(g, "solver_tol");
+  return s;
+}
+
+run::Settings RunFile::settings() const {
+  Handle g = open_group(file_, "parameters/run");
+  run::Settings r;
+  r.t_end = read_attr_double(g, "t_end");
+  r.average_from = read_attr_double(g, "average_from");
+  r.frame_interval = read_attr_double(g, "frame_interval");
+  r.restart_every = static_cast<long>(read_attr_int(g, "restart_every"));
+  return r;
+}
+
+std::string RunFile::database(const std::string& key) const {
+  Handle g = open_group(file_, "parameters/database");
+  return read_attr_string(g, key);
+}
+
+long RunFile::frames() const {
+  long m = -1;
+  for (const char* e : kElements) {
+    const std::string p = e;
+    if (!exists(file_, p)) continue;
+    for (const char* part : {"/value", "/step", "/time"}) {
+      Handle d = open_dataset(file_, p + part);
+      const long rows = static_cast<long>(shape(d).at(0));
+      m = m < 0 ? rows : std::min(m, rows);
+    }
+  }
+  return std::max(m, 0L);
+}
+
+std::optional<Restart> RunFile::restart() const {
+  Handle r = open_group(file_, "restart");
+  const auto current = read_attr_int(r, "current");
+  if (current < 0) return std::nullopt;
+  if (current > 1) throw std::runtime_error(path_ + ": /restart.current must be -1, 0 or 1");
+  const std::string slot = core::concat("restart/slot", current);
+  Handle g = open_group(file_, slot);
+  Restart out;
+  dynamics::Checkpoint& c = out.checkpoint;
+  c.state.x = read_x3(file_, slot + "/x");
+  c.state.e = read_x3(file_, slot + "/e");
+  c.state.t = read_attr_double(g, "t");
+  c.state.step = static_cast<long>(read_attr_int(g, "step"));
+  c.min_gap_seen = read_attr_double(g, "min_gap_seen");
+  out.frame = static_cast<long>(read_attr_int(g, "frame"));
+  Handle sc = open_dataset(file_, slot + "/scalars");
+  c.integrator.scalars = read_doubles(sc);
+  Handle vec = open_dataset(file_, slot + "/vectors");
+  const auto dims = shape(vec);
+  const auto v = read_doubles(vec);
+  const auto k = read_attr_int(g, "n_vectors");
+  if (dims.size() != 2 || k < 0 || static_cast<hsize_t>(k) > dims[0])
+    throw std::runtime_error(slot + ": n_vectors does not fit the vectors dataset");
+  for (std::int64_t i = 0; i < k; ++i)
+    c.integrator.vectors.emplace_back(
+        Eigen::Map<const Eigen::VectorXd>(v.data() + i * dims[1], static_cast<Eigen::Index>(dims[1])));
+  return out;
+}
+
+void RunFile::truncate(long frames) {
+  for (const char* e : kElements) {
+    const std::string p = e;
+    if (!exists(file_, p)) continue;
+    for (const char* part : {"/value", "/step", "/time"}) {
+      Handle d = open_dataset(file_, p + part);
+      set_rows(d, static_cast<hsize_t>(frames));
+    }
+  }
+  H5Fflush(file_, H5F_SCOPE_GLOBAL);
+}
+
+void RunFile::append(const run::Frame& f) {
+  const auto have = [&](const char* p) { return exists(file_, p); };
+  if (have("particles/all/position"))
+    append_element(file_, "particles/all/position", H5T_NATIVE_DOUBLE, f.x.data(), f.step, f.t);
+  if (have("particles/all/image"))
+    append_element(file_, "particles/all/image", H5T_NATIVE_INT64, f.image.data(), f.step, f.t);
+  if (have("particles/all/orientation"))
+    append_element(file_, "particles/all/orientation", H5T_NATIVE_DOUBLE, f.e.data(), f.step, f.t);
+  if (have("particles/all/box/edges")) {
+    // Row-major 3 × 3, rows the box vectors.
+    std::array<double, 9> m;
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j) m[3 * i + j] = f.edges(i, j);
+    append_element(file_, "particles/all/box/edges", H5T_NATIVE_DOUBLE, m.data(), f.step, f.t);
+  }
+  if (have("observables/min_gap"))
+    append_element(file_, "observables/min_gap", H5T_NATIVE_DOUBLE, &f.min_gap, f.step, f.t);
+  if (have("observables/lees_edwards_offset"))
+    append_element(file_, "observables/lees_edwards_offset", H5T_NATIVE_DOUBLE, &f.offset, f.step, f.t);
+  if (have("observables/polar_order")) {
+    const std::array<double, 3> p = {f.polar_order.x(), f.polar_order.y(), f.polar_order.z()};
+    append_element(file_, "observables/polar_order", H5T_NATIVE_DOUBLE, p.data(), f.step, f.t);
+  }
+  if (H5Fflush(file_, H5F_SCOPE_GLOBAL) < 0) throw std::runtime_error(path_ + ": flush failed");
+}
+
+void RunFile::write_restart(const dynamics::Checkpoint& c, long frame) {
+  Handle r = open_group(file_, "restart");
+  const auto current = read_attr_int(r, "current");
+  const std::int64_t target = current == 0 ? 1 : 0;
+  const std::string slot = core::concat("restart/slot", target);
+  Handle g = open_group(file_, slot);
+  {
+    Handle x = open_dataset(file_, slot + "/x");
+    Handle e = open_dataset(file_, slot + "/e");
+    if (shape(x) != std::vector<hsize_t>{hsize_t(n_), 3})
+      throw std::runtime_error(slot + "/x does not have shape (n, 3)");
+    write_doubles(x, c.state.x.data());
+    write_doubles(e, c.state.e.data());
+    Handle sc = open_dataset(file_, slot + "/scalars");
+    if (shape(sc) != std::vector<hsize_t>{hsize_t(c.integrator.scalars.size())})
+      throw std::runtime_error(slot + "/scalars has the wrong length for this integrator");
+    write_doubles(sc, c.integrator.scalars.data());
+    Handle vec = open_dataset(file_, slot + "/vectors");
+    const auto dims = shape(vec);
+    if (dims.size() != 2 || dims[0] < c.integrator.vectors.size() || dims[1] != hsize_t(6 * n_))
+      throw std::runtime_error(slot + "/vectors is too small for the integrator's memory");
+    std::vector<double> v(dims[0] * dims[1], 0.0);
+    for (size_t i = 0; i < c.integrator.vectors.size(); ++i)
+      std::copy(c.integrator.vectors[i].data(), c.integrator.vectors[i].data() + dims[1],
+                v.begin() + static_cast<std::ptrdiff_t>(i * dims[1]));
+    write_doubles(vec, v.data());
+  }
+  write_attr_double(g, "t", c.state.t);
+  write_attr_int(g, "step", c.state.step);
+  write_attr_double(g, "min_gap_seen", c.min_gap_seen);
+  write_attr_int(g, "n_vectors", static_cast<std::int64_t>(c.integrator.vectors.size()));
+  write_attr_int(g, "frame", frame);
+  if (H5Fflush(file_, H5F_SCOPE_GLOBAL) < 0) throw std::runtime_error(path_ + ": flush failed");
+  write_attr_int(r, "current", target);
+  if (H5Fflush(file_, H5F_SCOPE_GLOBAL) < 0) throw std::runtime_error(path_ + ": flush failed");
+}
+
+}  // namespace squirmers::io

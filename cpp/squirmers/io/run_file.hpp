@@ -1,0 +1,49 @@
+// Run files (docs/runfile.md) for the standalone executable: the same HDF5 layout the Python
+// side writes (python/squirmers/runfile.py), read and extended with the HDF5 C library.
+// The file is prepared by Python (scene, settings, empty datasets, two restart slots);
+// this class reads the scene and the restart state, appends frames and writes restarts.
+//
+// Crash safety: each frame is appended to every element and flushed; then the restart state
+// is written into the slot not in use, flushed, and only then /restart.current is switched
+// to it and flushed. A kill at any moment leaves the previous restart slot intact; frames
+// after it are cut off on resume and recomputed (bit for bit).
+#pragma once
+
+#include <optional>
+#include <string>
+
+#include "squirmers/dynamics/simulation.hpp"
+#include "squirmers/io/hdf5_handle.hpp"
+#include "squirmers/run/runner.hpp"
+
+namespace squirmers::io {
+
+struct Restart {
+  dynamics::Checkpoint checkpoint;
+  long frame;  // the frame this state belongs to
+};
+
+class RunFile {
+ public:
+  // Opens for reading and writing. Throws std::runtime_error naming the path when it is not
+  // an HDF5 file or not a squirmers run file (format version 1).
+  explicit RunFile(const std::string& path);
+
+  dynamics::Scene scene() const;     // /parameters/scene (validated by the caller)
+  run::Settings settings() const;    // /parameters/run
+  std::string database(const std::string& key) const;  // /parameters/database attribute
+  long n() const { return n_; }
+  long frames() const;               // complete frames (the shortest element)
+  std::optional<Restart> restart() const;
+
+  void truncate(long frames);        // cut every element to `frames` rows
+  void append(const run::Frame& f);  // one row in every element present, then flush
+  void write_restart(const dynamics::Checkpoint& c, long frame);  // atomic (see above)
+
+ private:
+  std::string path_;
+  Handle file_;
+  long n_;
+};
+
+}  // namespace squirmers::io

@@ -1,0 +1,16 @@
+#include "squirmers/run/identity.hpp"
+
+#include "squirmers/core/errors.hpp"
+#include "squirmers/resistance/scalars.hpp"
+
+namespace squirmers::run {
+
+std::string resistance_identity() {
+  const resistance::TableResolution& r = resistance::default_table().resolution();
+  return core::concat("table near_pieces=", r.near_pieces, " far_pieces=", r.far_pieces,
+                      " degree=", r.degree);
+}
+
+std::string squirming_identity() { return "solitary"; }
+
+}  // namespace squirmers::run

@@ -1,0 +1,81 @@
+#include "squirmers/run/runner.hpp"
+
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+#include <utility>
+
+#include "squirmers/core/errors.hpp"
+#include "squirmers/dynamics/initial_state.hpp"
+
+namespace squirmers::run {
+
+namespace {
+dynamics::Scene checked(dynamics::Scene scene, const Settings& settings) {
+  scene.validate();
+  settings.validate(scene);
+  return scene;
+}
+}  // namespace
+
+Runner::Runner(dynamics::Scene scene, Settings settings)
+    : settings_(settings), sim_(checked(std::move(scene), settings)) {}
+
+Frame Runner::next_frame() {
+  if (done()) throw std::logic_error("Runner::next_frame: the run is complete");
+  double gap;
+  if (next_ == 0) {
+    const dynamics::State s = sim_.state();
+    gap = dynamics::smallest_gap(sim_.domain(), s.x, s.offset).gap;
+  } else {
+    // Record only the final state of the advance (record_every larger than any step count).
+    const auto tr = sim_.advance(settings_.frame_time(next_), std::numeric_limits<long>::max());
+    gap = tr.min_gap.back();
+  }
+  Frame f = frame(next_, gap);
+  ++next_;
+  return f;
+}
+
+void Runner::restore(const dynamics::Checkpoint& c, long index) {
+  if (index < 0 || index > settings_.frames())
+    throw std::invalid_argument(core::concat("restart frame must lie in [0, ", settings_.frames(),
+                                             "], got ", index));
+  sim_.restore(c);
+  next_ = index + 1;
+}
+
+Frame Runner::frame(long index, double min_gap) const {
+  const dynamics::State s = sim_.state();
+  const box::Domain& d = sim_.domain();
+  const int n = static_cast<int>(s.x.rows());
+  Frame f;
+  f.index = index;
+  f.t = s.t;
+  f.step = s.step;
+  f.e = s.e;
+  f.offset = s.offset;
+  f.min_gap = min_gap;
+  f.x.resize(n, 3);
+  f.image = ImageX3::Zero(n, 3);
+  f.edges.setZero();
+  const double L = d.side();
+  if (d.periodic()) f.edges << L, 0, 0, s.offset, L, 0, 0, 0, L;
+  for (int i = 0; i < n; ++i) {
+    const core::Vec3 xu = s.x.row(i).transpose();
+    const core::Vec3 xw = d.wrap(xu, s.offset);
+    f.x.row(i) = xw.transpose();
+    if (d.periodic()) {
+      // xu − xw = i·a + j·b + k·c with b = (δ, L, 0): solve the triangular system.
+      const core::Vec3 dd = xu - xw;
+      const double j = std::nearbyint(dd.y() / L);
+      f.image(i, 0) = static_cast<std::int64_t>(std::nearbyint((dd.x() - j * s.offset) / L));
+      f.image(i, 1) = static_cast<std::int64_t>(j);
+      f.image(i, 2) = static_cast<std::int64_t>(std::nearbyint(dd.z() / L));
+    }
+  }
+  f.polar_order = s.e.colwise().sum().transpose() / static_cast<double>(n);
+  return f;
+}
+
+}  // namespace squirmers::run

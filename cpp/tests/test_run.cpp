@@ -1,0 +1,126 @@
+// The frame loop (run::Runner) and exact restarts (dynamics::Simulation::checkpoint).
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "squirmers/run/runner.hpp"
+
+using namespace squirmers;
+
+namespace {
+dynamics::Scene tiny(dynamics::IntegratorType integrator) {
+  dynamics::Scene s;
+  s.n = 8;
+  s.c = 0.1;
+  s.Sq = 1.0;
+  s.beta = 5.0;
+  s.J_sh = 1e-2;
+  s.seed = 3;
+  s.initial_min_gap = 0.6;
+  s.cutoff = 2.5;
+  s.integrator = integrator;
+  s.dt = 0.01;
+  s.tol = 1e-6;
+  return s;
+}
+run::Settings short_run() {
+  run::Settings r;
+  r.t_end = 0.4;
+  r.average_from = 0.2;
+  r.frame_interval = 0.05;
+  return r;
+}
+void expect_same(const run::Frame& a, const run::Frame& b) {
+  EXPECT_EQ(a.index, b.index);
+  EXPECT_EQ(a.t, b.t);
+  EXPECT_EQ(a.step, b.step);
+  // Bit for bit: the restarted run must repeat the same floating-point operations.
+  EXPECT_TRUE((a.x.array() == b.x.array()).all());
+  EXPECT_TRUE((a.e.array() == b.e.array()).all());
+  EXPECT_TRUE((a.image.array() == b.image.array()).all());
+  EXPECT_EQ(a.min_gap, b.min_gap);
+  EXPECT_TRUE((a.polar_order.array() == b.polar_order.array()).all());
+}
+}  // namespace
+
+class RestartTest : public ::testing::TestWithParam<dynamics::IntegratorType> {};
+
+TEST_P(RestartTest, ContinuingFromACheckpointRepeatsTheRunBitForBit) {
+  const auto scene = tiny(GetParam());
+  run::Runner whole(scene, short_run());
+  std::vector<run::Frame> ref;
+  while (!whole.done()) ref.push_back(whole.next_frame());
+  ASSERT_EQ(ref.size(), 9u);
+  // Stop after frame 2: during the AB4 start (RK4 steps) for dt = 0.01, frame 2 at step 10 is
+  // past it; also stop at frame 0 (history empty) to cover the empty memory.
+  for (long stop : {0L, 2L, 5L}) {
+    run::Runner first(scene, short_run());
+    for (long k = 0; k <= stop; ++k) first.next_frame();
+    const dynamics::Checkpoint c = first.simulation().checkpoint();
+    run::Runner second(scene, short_run());
+    second.restore(c, stop);
+    for (long k = stop + 1; k < static_cast<long>(ref.size()); ++k) expect_same(second.next_frame(), ref[k]);
+    EXPECT_TRUE(second.done());
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Integrators, RestartTest,
+                         ::testing::Values(dynamics::IntegratorType::AB4, dynamics::IntegratorType::DoPri5));
+
+TEST(Runner, FramesAreAtWholeIntervalsAndImagesUnwrapThePositions) {
+  run::Runner r(tiny(dynamics::IntegratorType::AB4), short_run());
+  while (!r.done()) {
+    const run::Frame f = r.next_frame();
+    // t_k = t0 + n·dt exactly in the integrator; k·interval agrees to round-off of n·dt.
+    EXPECT_NEAR(f.t, 0.05 * static_cast<double>(f.index), 1e-12);
+    EXPECT_EQ(f.step, 5 * f.index);
+    const auto x = r.simulation().state().x;
+    for (int i = 0; i < 8; ++i) {
+      const core::Vec3 back = f.x.row(i).transpose() + f.edges.transpose() * f.image.row(i).cast<double>().transpose();
+      // unwrapped = wrapped + image·edges up to the round-off of the wrap (|x| < 100 a).
+      EXPECT_LT((back - x.row(i).transpose()).norm(), 1e-12);
+      EXPECT_NEAR(f.e.row(i).norm(), 1.0, 1e-15);
+    }
+  }
+  EXPECT_THROW(r.next_frame(), std::logic_error);
+}
+
+TEST(Settings, RejectsBadValuesNamingTheKey) {
+  const auto scene = tiny(dynamics::IntegratorType::AB4);
+  auto expect_message = [&](run::Settings s, const char* key) {
+    try {
+      s.validate(scene);
+      FAIL() << "no error for " << key;
+    } catch (const std::invalid_argument& e) {
+      EXPECT_NE(std::string(e.what()).find(key), std::string::npos) << e.what();
+    }
+  };
+  run::Settings s = short_run();
+  s.t_end = -1;
+  expect_message(s, "t_end");
+  s = short_run();
+  s.frame_interval = 0.03;  // 0.4 / 0.03 is not whole
+  expect_message(s, "frame_interval");
+  s = short_run();
+  s.frame_interval = 0.005;  // half a step
+  s.t_end = 0.4;
+  expect_message(s, "frame_interval");
+  s = short_run();
+  s.average_from = 1.0;
+  expect_message(s, "average_from");
+  s = short_run();
+  s.restart_every = 0;
+  expect_message(s, "restart_every");
+}
+
+TEST(Runner, RestoreRejectsAForeignCheckpoint) {
+  run::Runner a(tiny(dynamics::IntegratorType::AB4), short_run());
+  a.next_frame();
+  a.next_frame();
+  auto c = a.simulation().checkpoint();
+  run::Runner b(tiny(dynamics::IntegratorType::DoPri5), short_run());
+  EXPECT_THROW(b.restore(c, 1), std::invalid_argument);
+  c.state.x.conservativeResize(4, 3);
+  EXPECT_THROW(a.restore(c, 1), std::invalid_argument);
+  EXPECT_THROW(a.restore(a.simulation().checkpoint(), 99), std::invalid_argument);
+}

@@ -1,0 +1,111 @@
+"""The Python driver: run or resume a run file with the engine's frame loop
+(``_core.run.Runner``, the same code as ``squirmers-run``), writing each frame and restart
+state as the run goes (crash safety: see squirmers.runfile).
+
+    spec = squirmers.scene_file.load("examples/tiny.toml")
+    squirmers.driver.run(spec, "tiny.h5")          # prepare + execute
+    squirmers.driver.execute("tiny.h5")            # resume an interrupted run (or finish)
+"""
+
+from __future__ import annotations
+
+import sys
+import time
+from pathlib import Path
+from typing import Callable, Optional, TextIO
+
+from . import _core
+from . import runfile as _rf
+from . import scene_file as _sf
+
+ProgressFn = Callable[[float, float], None]
+
+
+class Progress:
+    """Progress of simulated time on ``stream`` (stderr): a bar redrawn in place on a
+    terminal, otherwise a plain line at most every ``every`` seconds of wall time. Shows the
+    simulated time, the rate (simulated time per wall second) and the wall time left."""
+
+    def __init__(self, t_end: float, t_start: float = 0.0, stream: TextIO | None = None,
+                 every: float = 5.0):
+        self.t_end, self.t_start = t_end, t_start
+        self.stream = stream if stream is not None else sys.stderr
+        self.tty = hasattr(self.stream, "isatty") and self.stream.isatty()
+        self.every = 0.2 if self.tty else every
+        self.start = self.last = time.monotonic()
+
+    def __call__(self, t: float, t_end: float) -> None:
+        now = time.monotonic()
+        final = t >= t_end
+        if not final and now - self.last < self.every:
+            return
+        self.last = now
+        wall = now - self.start
+        rate = (t - self.t_start) / wall if wall > 0 else 0.0
+        left = (t_end - t) / rate if rate > 0 else float("nan")
+        frac = t / t_end if t_end > 0 else 1.0
+        text = f"t = {t:.4g} / {t_end:.4g}  {rate:.3g} time units/s  {left:.0f} s left"
+        if self.tty:
+            bar = "#" * int(30 * frac) + "-" * (30 - int(30 * frac))
+            self.stream.write(f"\r[{bar}] {100 * frac:5.1f}%  {text}" + ("\n" if final else ""))
+        else:
+            self.stream.write(f"{100 * frac:5.1f}%  {text}\n")
+        self.stream.flush()
+
+
+def prepare(spec: _sf.RunSpec, path: str | Path, overwrite: bool = False) -> Path:
+    """Write the run file for ``spec`` without running it (``squirmers-run`` can run it)."""
+    _rf.create(path, spec, overwrite=overwrite)
+    return Path(path)
+
+
+def _check_database(f: _rf.RunFile) -> None:
+    here = _rf.database_identity()
+    there = f.database
+    for key, value in here.items():
+        if there.get(key) != value:
+            raise ValueError(f"{f.path}: database {key} is {there.get(key)!r} but this build has "
+                             f"{value!r}")
+
+
+def execute(path: str | Path, progress: Optional[ProgressFn] = None,
+            stop_after: Optional[int] = None) -> int:
+    """Run the run file at ``path`` from its last restart state (or from the start) to the
+    end. ``progress(t, t_end)`` is called after every frame; ``stop_after`` frames (for
+    tests) stops early as if killed after a restart. Returns the number of frames in the file.
+    Raises ValueError for a bad file and squirmers.SimulationError when a step fails."""
+    with _rf.RunFile(path, "r+") as f:
+        _check_database(f)
+        spec = f.spec
+        spec.validate()
+        runner = _core.run.Runner(spec.scene.to_core(), spec.run.to_core())
+        restart = f.restart()
+        if restart is None:
+            f.truncate(0)
+        else:
+            checkpoint, frame = restart
+            f.truncate(frame + 1)
+            runner.restore(checkpoint, frame)
+        every = spec.run.restart_every
+        done = 0
+        while not runner.done:
+            frame = runner.next_frame()
+            f.append(frame)
+            if frame["index"] % every == 0 or runner.done:
+                f.write_restart(runner.checkpoint(), frame["index"])
+            if progress is not None:
+                progress(frame["t"], spec.run.t_end)
+            done += 1
+            if stop_after is not None and done >= stop_after:
+                break
+        return f.frames
+
+
+def run(spec: _sf.RunSpec, path: str | Path, progress: Optional[ProgressFn] = None,
+        overwrite: bool = False) -> int:
+    """Prepare the run file and run it to the end; returns the number of frames."""
+    prepare(spec, path, overwrite=overwrite)
+    return execute(path, progress=progress)
+
+
+__all__ = ["Progress", "execute", "prepare", "run"]

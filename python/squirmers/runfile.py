@@ -1,0 +1,332 @@
+"""Run files: one HDF5 file per run (layout: docs/runfile.md), read and written with h5py.
+
+The same layout is read and extended by the standalone executable (cpp/squirmers/io/).
+
+    /                                 attr squirmers_run_file = 1 (format version)
+    /h5md                             attr version = [1, 1]; author/, creator/ (H5MD 1.1)
+    /parameters/scene                 one attribute per Scene field (None: absent), toml =
+                                      the scene file text; positions/orientations datasets
+                                      for an explicit start
+    /parameters/run                   t_end, average_from, frame_interval, restart_every,
+                                      record
+    /parameters/database              resistance, squirming_model (what the engine used)
+    /particles/all/box                dimension = 3, boundary = periodic x3 (none x3)
+    /particles/all/box/edges          value (M, 3, 3): rows (L,0,0), (delta,L,0), (0,0,L)
+    /particles/all/position           value (M, N, 3) wrapped into the box, step, time
+    /particles/all/image              value (M, N, 3) int64: unwrapped = position + image.edges
+    /particles/all/orientation        value (M, N, 3) unit vectors, step, time
+    /observables/min_gap              value (M,)  smallest surface gap r/a - 2
+    /observables/lees_edwards_offset  value (M,)  delta(t)
+    /observables/polar_order          value (M, 3) mean orientation
+    /restart                          attr current = -1 (none), 0 or 1; slot0/, slot1/
+
+Every element has value/step/time datasets, chunked and resizable along the frames. A
+frame is appended to every element and flushed; then the restart state goes to the slot
+not in use, is flushed, and only then ``current`` points to it (flushed again). A run
+killed at any moment leaves a readable file whose current restart slot is complete; on
+resume the frames after it are cut and recomputed, bit for bit.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+import os
+from pathlib import Path
+from typing import Any
+
+import h5py
+import numpy as np
+
+from . import __version__, _core
+from . import scene_file as _sf
+from .scene import Scene
+
+FORMAT_VERSION = 1
+#: Time-dependent elements (H5MD): path -> (per-frame shape given N, dtype).
+ELEMENTS = {
+    "particles/all/position": (lambda n: (n, 3), np.float64),
+    "particles/all/image": (lambda n: (n, 3), np.int64),
+    "particles/all/orientation": (lambda n: (n, 3), np.float64),
+    "particles/all/box/edges": (lambda n: (3, 3), np.float64),
+    "observables/min_gap": (lambda n: (), np.float64),
+    "observables/lees_edwards_offset": (lambda n: (), np.float64),
+    "observables/polar_order": (lambda n: (3,), np.float64),
+}
+_MAX_VECTORS = 4  # the integrators' memory: at most 4 vectors of 6N (AB4 history)
+
+
+def database_identity() -> dict[str, str]:
+    """What this build's engine uses: the resistance evaluator and the squirming model."""
+    return {"resistance": _core.run.resistance_identity(),
+            "squirming_model": _core.run.squirming_identity()}
+
+
+def _elements_for(spec: _sf.RunSpec, periodic: bool) -> list[str]:
+    out = []
+    for path in ELEMENTS:
+        name = path.rsplit("/", 1)[-1]
+        if path.startswith("particles/all/") and name in _sf.RECORDABLE and name not in spec.run.record:
+            continue
+        if name == "edges" and not periodic:
+            continue
+        out.append(path)
+    return out
+
+
+def _write_scene(group: h5py.Group, scene: Scene, text: str) -> None:
+    for f in dataclasses.fields(Scene):
+        v = getattr(scene, f.name)
+        if v is None:
+            continue
+        if f.name in ("positions", "orientations"):
+            group.create_dataset(f.name, data=np.asarray(v, dtype=np.float64))
+        elif f.name == "gravity":
+            group.attrs[f.name] = np.asarray(v, dtype=np.float64)
+        elif isinstance(v, str):
+            group.attrs[f.name] = v
+        elif f.name in ("n", "seed"):
+            group.attrs[f.name] = np.int64(v)
+        else:
+            group.attrs[f.name] = np.float64(v)
+    group.attrs["toml"] = text
+
+
+def _read_scene(group: h5py.Group) -> Scene:
+    values: dict[str, Any] = {}
+    for f in dataclasses.fields(Scene):
+        if f.name in ("positions", "orientations"):
+            if f.name in group:
+                values[f.name] = group[f.name][()]
+        elif f.name in group.attrs:
+            v = group.attrs[f.name]
+            if f.name == "gravity":
+                values[f.name] = tuple(float(x) for x in v)
+            elif isinstance(v, (bytes, str)):
+                values[f.name] = v.decode() if isinstance(v, bytes) else v
+            elif f.name in ("n", "seed"):
+                values[f.name] = int(v)
+            else:
+                values[f.name] = float(v)
+    return Scene(**values)
+
+
+def create(path: str | Path, spec: _sf.RunSpec, overwrite: bool = False) -> None:
+    """Prepare the run file at ``path`` for ``spec``: parameters, empty elements and two
+    empty restart slots. Raises ValueError if ``path`` exists (unless ``overwrite``) or
+    cannot be written."""
+    spec.validate()
+    path = Path(path)
+    if path.exists() and not overwrite:
+        raise ValueError(f"{path} exists: resume it with `squirmers run --resume {path}`, "
+                         f"or pass --force to start again")
+    try:
+        f = h5py.File(path, "w")
+    except OSError as exc:
+        raise ValueError(f"cannot create run file {path}: {exc}") from None
+    n = int(spec.scene.n)
+    periodic = spec.scene.domain == "periodic"
+    with f:
+        f.attrs["squirmers_run_file"] = np.int64(FORMAT_VERSION)
+        h5md = f.create_group("h5md")
+        h5md.attrs["version"] = np.array([1, 1], dtype=np.int32)
+        h5md.create_group("author").attrs["name"] = os.environ.get("USER", "squirmers user")
+        creator = h5md.create_group("creator")
+        creator.attrs["name"] = "squirmers"
+        creator.attrs["version"] = __version__
+        _write_scene(f.create_group("parameters/scene"), spec.scene, _sf.dumps(spec))
+        run = f.create_group("parameters/run")
+        run.attrs["t_end"] = np.float64(spec.run.t_end)
+        run.attrs["average_from"] = np.float64(spec.run.average_from)
+        run.attrs["frame_interval"] = np.float64(spec.run.frame_interval)
+        run.attrs["restart_every"] = np.int64(spec.run.restart_every)
+        run.attrs["record"] = list(spec.run.record)
+        db = f.create_group("parameters/database")
+        for key, value in database_identity().items():
+            db.attrs[key] = value
+        box = f.create_group("particles/all/box")
+        box.attrs["dimension"] = np.int32(3)
+        box.attrs["boundary"] = ["periodic" if periodic else "none"] * 3
+        # ~32 KiB chunks along the frames (at least one frame per chunk).
+        for p in _elements_for(spec, periodic):
+            shape_fn, dtype = ELEMENTS[p]
+            shape = shape_fn(n)
+            per_frame = max(1, int(np.prod(shape))) * 8
+            chunk = max(1, 32768 // per_frame)
+            g = f.create_group(p)
+            g.create_dataset("value", shape=(0, *shape), maxshape=(None, *shape),
+                             chunks=(chunk, *shape), dtype=dtype)
+            g.create_dataset("step", shape=(0,), maxshape=(None,), chunks=(max(chunk, 64),),
+                             dtype=np.int64)
+            g.create_dataset("time", shape=(0,), maxshape=(None,), chunks=(max(chunk, 64),),
+                             dtype=np.float64)
+        restart = f.create_group("restart")
+        restart.attrs["current"] = np.int64(-1)
+        for slot in ("slot0", "slot1"):
+            s = restart.create_group(slot)
+            s.create_dataset("x", shape=(n, 3), dtype=np.float64)
+            s.create_dataset("e", shape=(n, 3), dtype=np.float64)
+            s.create_dataset("scalars", shape=(2,), dtype=np.float64)
+            s.create_dataset("vectors", shape=(_MAX_VECTORS, 6 * n), dtype=np.float64)
+            for key in ("t", "min_gap_seen"):
+                s.attrs[key] = np.float64(math.nan)
+            for key in ("step", "n_vectors", "frame"):
+                s.attrs[key] = np.int64(-1)
+
+
+class RunFile:
+    """An open run file. ``mode`` "r" (read) or "r+" (the driver's read-write).
+
+    Raises ValueError naming the path when the file is missing, not HDF5 (corrupt), not a
+    squirmers run file (foreign) or of another format version."""
+
+    def __init__(self, path: str | Path, mode: str = "r"):
+        self.path = Path(path)
+        if not self.path.exists():
+            raise ValueError(f"run file {self.path} does not exist")
+        if not h5py.is_hdf5(self.path):
+            raise ValueError(f"{self.path} is not an HDF5 file (corrupt or not a run file)")
+        try:
+            self._f = h5py.File(self.path, mode)
+        except OSError as exc:
+            raise ValueError(f"{self.path} cannot be opened as a run file ({mode}: corrupt HDF5, "
+                             f"unwritable, or held by a running writer): {exc}") from None
+        version = self._f.attrs.get("squirmers_run_file")
+        if version is None:
+            self._f.close()
+            raise ValueError(f"{self.path} is not a squirmers run file "
+                             f"(no squirmers_run_file attribute)")
+        if int(version) != FORMAT_VERSION:
+            self._f.close()
+            raise ValueError(f"{self.path}: run file format {int(version)}, this version reads "
+                             f"{FORMAT_VERSION}")
+        for g in ("parameters/scene", "parameters/run", "restart"):
+            if g not in self._f:
+                self._f.close()
+                raise ValueError(f"{self.path}: run file lacks /{g}")
+
+    def close(self) -> None:
+        self._f.close()
+
+    def __enter__(self) -> RunFile:
+        return self
+
+    def __exit__(self, *exc) -> None:
+        self.close()
+
+    @property
+    def h5(self) -> h5py.File:
+        return self._f
+
+    @property
+    def spec(self) -> _sf.RunSpec:
+        """The scene and run settings stored in the file."""
+        run = self._f["parameters/run"].attrs
+        record = run.get("record", ["position", "orientation"])
+        settings = _sf.RunSettings(
+            t_end=float(run["t_end"]), average_from=float(run["average_from"]),
+            frame_interval=float(run["frame_interval"]),
+            restart_every=int(run["restart_every"]),
+            record=tuple(r.decode() if isinstance(r, bytes) else str(r) for r in record))
+        return _sf.RunSpec(_read_scene(self._f["parameters/scene"]), settings)
+
+    @property
+    def scene_text(self) -> str:
+        """The scene file text the run was prepared from (every field written)."""
+        return str(self._f["parameters/scene"].attrs["toml"])
+
+    @property
+    def database(self) -> dict[str, str]:
+        return {k: str(v) for k, v in self._f["parameters/database"].attrs.items()}
+
+    def elements(self) -> list[str]:
+        return [p for p in ELEMENTS if p in self._f]
+
+    @property
+    def frames(self) -> int:
+        """Complete frames: the shortest value/step/time of any element."""
+        lengths = [self._f[p][d].shape[0] for p in self.elements() for d in ("value", "step", "time")]
+        return min(lengths) if lengths else 0
+
+    def read(self, element: str) -> np.ndarray:
+        """The first ``frames`` values of ``element`` (a key of ELEMENTS, or its last part)."""
+        path = element if element in ELEMENTS else next(
+            (p for p in ELEMENTS if p.rsplit("/", 1)[-1] == element), element)
+        if path not in self._f:
+            raise ValueError(f"{self.path} has no element {element}")
+        return self._f[path]["value"][: self.frames]
+
+    @property
+    def time(self) -> np.ndarray:
+        return self._f["particles/all/position/time"][: self.frames]
+
+    @property
+    def step(self) -> np.ndarray:
+        return self._f["particles/all/position/step"][: self.frames]
+
+    # ---------------------------------------------------------------- writing (driver)
+
+    def truncate(self, frames: int) -> None:
+        for p in self.elements():
+            for d in ("value", "step", "time"):
+                self._f[p][d].resize(frames, axis=0)
+        self._f.flush()
+
+    def append(self, frame: dict) -> None:
+        """Append one frame (a dict from ``_core.run.Runner.next_frame``) and flush."""
+        values = {
+            "particles/all/position": frame["position"],
+            "particles/all/image": frame["image"],
+            "particles/all/orientation": frame["orientation"],
+            "particles/all/box/edges": frame["edges"],
+            "observables/min_gap": frame["min_gap"],
+            "observables/lees_edwards_offset": frame["offset"],
+            "observables/polar_order": frame["polar_order"],
+        }
+        for p in self.elements():
+            g = self._f[p]
+            for d, v in (("value", values[p]), ("step", frame["step"]), ("time", frame["t"])):
+                ds = g[d]
+                m = ds.shape[0]
+                ds.resize(m + 1, axis=0)
+                ds[m] = v
+        self._f.flush()
+
+    def restart(self) -> tuple[dict, int] | None:
+        """The current restart state (a checkpoint dict for ``Runner.restore``) and its
+        frame index, or None before the first frame."""
+        current = int(self._f["restart"].attrs["current"])
+        if current < 0:
+            return None
+        if current > 1:
+            raise ValueError(f"{self.path}: /restart.current must be -1, 0 or 1, got {current}")
+        s = self._f[f"restart/slot{current}"]
+        k = int(s.attrs["n_vectors"])
+        cp = {"x": s["x"][()], "e": s["e"][()], "t": float(s.attrs["t"]),
+              "step": int(s.attrs["step"]), "min_gap_seen": float(s.attrs["min_gap_seen"]),
+              "scalars": s["scalars"][()], "vectors": s["vectors"][:k]}
+        return cp, int(s.attrs["frame"])
+
+    def write_restart(self, checkpoint: dict, frame: int) -> None:
+        """Write into the slot not in use, flush, then switch ``current`` to it (flush)."""
+        r = self._f["restart"]
+        target = 1 if int(r.attrs["current"]) == 0 else 0
+        s = r[f"slot{target}"]
+        s["x"][...] = checkpoint["x"]
+        s["e"][...] = checkpoint["e"]
+        s["scalars"][...] = checkpoint["scalars"]
+        vectors = np.zeros(s["vectors"].shape)
+        k = checkpoint["vectors"].shape[0]
+        vectors[:k] = checkpoint["vectors"]
+        s["vectors"][...] = vectors
+        s.attrs.modify("t", np.float64(checkpoint["t"]))
+        s.attrs.modify("step", np.int64(checkpoint["step"]))
+        s.attrs.modify("min_gap_seen", np.float64(checkpoint["min_gap_seen"]))
+        s.attrs.modify("n_vectors", np.int64(k))
+        s.attrs.modify("frame", np.int64(frame))
+        self._f.flush()
+        r.attrs.modify("current", np.int64(target))
+        self._f.flush()
+
+
+__all__ = ["ELEMENTS", "FORMAT_VERSION", "RunFile", "create", "database_identity"]

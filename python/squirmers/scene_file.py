@@ -1,0 +1,248 @@
+"""Scene files: the engine's ``Scene`` (python/squirmers/scene.py) written in TOML, plus the
+``[run]`` table (run length, averaging window, what to record and how often).
+
+    [scene]                 # any field of squirmers.Scene; missing ones: the paper's baseline
+    n = 64                  # N
+    c = 0.1                 # volume fraction
+    Sq = 1.0                # 2 B1 / (3 a shear rate); inf: still fluid
+    beta = 5.0              # B2 / B1
+    J_sh = 1e-2             # repulsion alpha1 in shear units (or J_sq = alpha1 / squirming)
+    alpha2 = 1000.0
+    seed = 1
+    [run]
+    t_end = 100.0           # the run covers [0, t_end]
+    average_from = 20.0     # averages over [average_from, t_end]
+    frame_interval = 0.1    # simulated time between recorded frames
+    restart_every = 1       # frames between restart states
+    record = ["position", "orientation"]   # particle elements; observables always
+
+Defaults are the paper's baseline (Ishikawa & Pedley 2007 §3: N = 64, c = 0.1, Sq = 1,
+beta = 5, J_sh = 1e-2, alpha2 = 1000, t = 0-100, averages over 20-100). The baseline
+repulsion is J_sh = 1e-2 unless the file gives J_sq; in still fluid (Sq = inf) it is the
+same alpha1 on the squirming scale, J_sq = 1e-2. ``J_sh = 0`` switches repulsion off.
+Unknown keys, wrong types and out-of-range values raise ValueError naming the key.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+from pathlib import Path
+from typing import Any
+
+try:
+    import tomllib
+except ImportError:  # Python < 3.11
+    import tomli as tomllib
+
+from . import _core
+from .scene import Scene
+
+RECORDABLE = ("position", "orientation", "image")
+
+#: The paper's baseline, on top of the engine's Scene defaults.
+BASELINE_SCENE: dict[str, Any] = {"n": 64, "c": 0.1, "Sq": 1.0, "beta": 5.0, "alpha2": 1000.0}
+BASELINE_J = 1e-2
+
+_INT = {"n", "seed"}
+_STR = {"domain", "initial", "integrator", "solver"}
+_OPTIONAL = {"G_bh", "G_bh_shear", "J_sh", "J_sq"}
+_ARRAYS = {"positions", "orientations"}
+
+
+@dataclasses.dataclass
+class RunSettings:
+    """Run length [0, t_end], averaging window [average_from, t_end], frame interval (all in
+    the scene's time unit), restart states every ``restart_every`` frames and the particle
+    elements recorded (``position`` is always written; ``orientation``, ``image``)."""
+
+    t_end: float = 100.0
+    average_from: float = 20.0
+    frame_interval: float = 0.1
+    restart_every: int = 1
+    record: tuple[str, ...] = ("position", "orientation")
+
+    def to_core(self) -> _core.run.Settings:
+        s = _core.run.Settings()
+        s.t_end = float(self.t_end)
+        s.average_from = float(self.average_from)
+        s.frame_interval = float(self.frame_interval)
+        s.restart_every = int(self.restart_every)
+        return s
+
+    @property
+    def frames(self) -> int:
+        """Frames after the initial one."""
+        return self.to_core().frames
+
+
+@dataclasses.dataclass
+class RunSpec:
+    """A scene file: what is simulated (``scene``) and how the run goes (``run``)."""
+
+    scene: Scene
+    run: RunSettings = dataclasses.field(default_factory=RunSettings)
+
+    def validate(self) -> None:
+        """ValueError naming the key and its allowed range when anything is invalid."""
+        core = _scene_error(self.scene.to_core)
+        for r in self.run.record:
+            if r not in RECORDABLE:
+                raise ValueError(f"run.record entries must be among {', '.join(RECORDABLE)}; "
+                                 f"got {r!r}")
+        try:
+            self.run.to_core().validate(core)
+        except ValueError as exc:
+            raise ValueError(f"run.{exc}") from None
+
+
+def _scene_error(fn):
+    try:
+        return fn()
+    except ValueError as exc:
+        raise ValueError(f"scene.{exc}") from None
+
+
+def _typed(table: str, key: str, value: Any, kind: str) -> Any:
+    where = f"{table}.{key}"
+    if kind == "int":
+        if isinstance(value, bool) or not isinstance(value, int):
+            raise ValueError(f"{where} must be an integer, got {value!r} ({type(value).__name__})")
+        return value
+    if kind == "float":
+        if isinstance(value, bool) or not isinstance(value, (int, float)):
+            raise ValueError(f"{where} must be a number, got {value!r} ({type(value).__name__})")
+        return float(value)
+    if kind == "str":
+        if not isinstance(value, str):
+            raise ValueError(f"{where} must be a string, got {value!r} ({type(value).__name__})")
+        return value
+    if kind == "vec3":
+        if (not isinstance(value, list) or len(value) != 3
+                or not all(isinstance(v, (int, float)) and not isinstance(v, bool) for v in value)):
+            raise ValueError(f"{where} must be a list of 3 numbers, got {value!r}")
+        return tuple(float(v) for v in value)
+    if kind == "rows":
+        if (not isinstance(value, list)
+                or not all(isinstance(r, list) and len(r) == 3 for r in value)
+                or not all(isinstance(v, (int, float)) and not isinstance(v, bool)
+                           for r in value for v in r)):
+            raise ValueError(f"{where} must be a list of [x, y, z] rows of numbers")
+        return [[float(v) for v in r] for r in value]
+    raise AssertionError(kind)
+
+
+def _scene_kind(key: str) -> str:
+    if key in _INT:
+        return "int"
+    if key in _STR:
+        return "str"
+    if key == "gravity":
+        return "vec3"
+    if key in _ARRAYS:
+        return "rows"
+    return "float"
+
+
+def from_dict(data: dict[str, Any]) -> RunSpec:
+    """A validated RunSpec from the parsed TOML (tables ``scene`` and ``run``)."""
+    unknown = sorted(set(data) - {"scene", "run"})
+    if unknown:
+        raise ValueError(f"unknown scene file tables: {', '.join(unknown)} (allowed: scene, run)")
+    scene_in = data.get("scene", {})
+    run_in = data.get("run", {})
+    for name, table in (("scene", scene_in), ("run", run_in)):
+        if not isinstance(table, dict):
+            raise ValueError(f"{name} must be a table")
+    fields = {f.name for f in dataclasses.fields(Scene)}
+    unknown = sorted(set(scene_in) - fields)
+    if unknown:
+        raise ValueError(f"unknown scene keys: {', '.join('scene.' + k for k in unknown)} "
+                         f"(allowed: {', '.join(sorted(fields))})")
+    values = dict(BASELINE_SCENE)
+    for key, value in scene_in.items():
+        values[key] = _typed("scene", key, value, _scene_kind(key))
+    if "J_sh" not in values and "J_sq" not in values:
+        values["J_sh" if math.isfinite(values["Sq"]) else "J_sq"] = BASELINE_J
+    run_fields = {f.name for f in dataclasses.fields(RunSettings)}
+    unknown = sorted(set(run_in) - run_fields)
+    if unknown:
+        raise ValueError(f"unknown run keys: {', '.join('run.' + k for k in unknown)} "
+                         f"(allowed: {', '.join(sorted(run_fields))})")
+    run_values = {}
+    for key, value in run_in.items():
+        if key == "record":
+            if not isinstance(value, list) or not all(isinstance(v, str) for v in value):
+                raise ValueError(f"run.record must be a list of strings, got {value!r}")
+            run_values[key] = tuple(dict.fromkeys(["position", *value]))
+        else:
+            kind = "int" if key == "restart_every" else "float"
+            run_values[key] = _typed("run", key, value, kind)
+    spec = RunSpec(Scene(**values), RunSettings(**run_values))
+    spec.validate()
+    return spec
+
+
+def loads(text: str) -> RunSpec:
+    """Parse and validate a scene file's text."""
+    try:
+        data = tomllib.loads(text)
+    except tomllib.TOMLDecodeError as exc:
+        raise ValueError(f"scene file is not valid TOML: {exc}") from None
+    return from_dict(data)
+
+
+def load(path: str | Path) -> RunSpec:
+    """Parse and validate the scene file at ``path`` (errors name the file)."""
+    path = Path(path)
+    try:
+        text = path.read_text()
+    except OSError as exc:
+        raise ValueError(f"cannot read scene file {path}: {exc.strerror}") from None
+    try:
+        return loads(text)
+    except ValueError as exc:
+        raise ValueError(f"{path}: {exc}") from None
+
+
+def _toml_value(v: Any) -> str:
+    if isinstance(v, bool):
+        return "true" if v else "false"
+    if isinstance(v, int):
+        return str(v)
+    if isinstance(v, float):
+        if math.isinf(v):
+            return "inf" if v > 0 else "-inf"
+        return repr(v)  # shortest round-trip form: reading it back gives the same double
+    if isinstance(v, str):
+        return '"' + v.replace("\\", "\\\\").replace('"', '\\"') + '"'
+    if isinstance(v, (list, tuple)):
+        return "[" + ", ".join(_toml_value(x) for x in v) + "]"
+    raise TypeError(f"cannot write {type(v).__name__} to TOML")
+
+
+def dumps(spec: RunSpec) -> str:
+    """The scene file text of ``spec``: every field written, so that it does not depend on
+    the defaults of the version that reads it; ``loads(dumps(s))`` gives ``s`` again."""
+    lines = ["[scene]"]
+    no_repulsion = spec.scene.J_sh is None and spec.scene.J_sq is None
+    for f in dataclasses.fields(Scene):
+        v = getattr(spec.scene, f.name)
+        if no_repulsion and f.name == ("J_sh" if math.isfinite(spec.scene.Sq) else "J_sq"):
+            v = 0.0  # no repulsion, written so that the baseline default does not apply
+        if v is None:
+            continue
+        if f.name in _ARRAYS:
+            v = [[float(x) for x in row] for row in v]
+        elif f.name == "gravity":
+            v = [float(x) for x in v]
+        lines.append(f"{f.name} = {_toml_value(v)}")
+    lines.append("")
+    lines.append("[run]")
+    for f in dataclasses.fields(RunSettings):
+        lines.append(f"{f.name} = {_toml_value(getattr(spec.run, f.name))}")
+    text = "\n".join(lines) + "\n"
+    return text
+
+
+__all__ = ["BASELINE_SCENE", "RunSettings", "RunSpec", "dumps", "from_dict", "load", "loads"]

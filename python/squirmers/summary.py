@@ -1,0 +1,102 @@
+"""What a run file holds, averaged over its averaging window [average_from, t_end]:
+the table ``squirmers analyze`` prints and ``squirmers scan`` collects per run.
+
+Until the stress observables (squirmers.analysis, the rheology issue) land, the columns are
+the geometric observables every run file records: the smallest surface gap and the polar
+order |<e>| (the mean orientation's length), averaged over the frames in the window.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+
+from .runfile import RunFile
+
+#: Summary columns, in order.
+COLUMNS = ("frames", "t_last", "window_frames", "min_gap_mean", "min_gap_min",
+           "polar_order_mean", "polar_order_std")
+
+
+def summarize(path: str | Path) -> dict[str, float]:
+    """Averages over the frames with t in [average_from, t_end] (all present frames if
+    the run stopped before average_from: window_frames = 0 then, and the means are NaN)."""
+    with RunFile(path) as f:
+        spec = f.spec
+        t = f.time
+        gap = f.read("min_gap")
+        polar = np.linalg.norm(f.read("polar_order"), axis=1) if len(t) else np.zeros(0)
+    # Frame times are k * frame_interval exactly up to round-off; half an interval of slack.
+    window = t >= spec.run.average_from - 0.5 * spec.run.frame_interval
+    w = int(window.sum())
+    nan = float("nan")
+    return {
+        "frames": int(len(t)),
+        "t_last": float(t[-1]) if len(t) else nan,
+        "window_frames": w,
+        "min_gap_mean": float(gap[window].mean()) if w else nan,
+        "min_gap_min": float(gap.min()) if len(gap) else nan,
+        "polar_order_mean": float(polar[window].mean()) if w else nan,
+        "polar_order_std": float(polar[window].std()) if w else nan,
+    }
+
+
+def describe(path: str | Path) -> str:
+    """A plain-text description of the run file: scene, settings, database, elements and
+    the summary table."""
+    with RunFile(path) as f:
+        spec = f.spec
+        lines = [f"run file {f.path}"]
+        s = spec.scene
+        lines.append(f"  scene: N = {s.n}, c = {s.c:g}, Sq = {s.Sq:g}, beta = {s.beta:g}, "
+                     f"G_bh = {s.G_bh}, G_bh_shear = {s.G_bh_shear}, J_sh = {s.J_sh}, "
+                     f"J_sq = {s.J_sq}, alpha2 = {s.alpha2:g}, seed = {s.seed}, "
+                     f"{s.domain}, {s.integrator} dt = {s.dt:g}")
+        r = spec.run
+        lines.append(f"  run: t = 0-{r.t_end:g}, averages over {r.average_from:g}-{r.t_end:g}, "
+                     f"a frame every {r.frame_interval:g} ({r.frames + 1} frames), restart every "
+                     f"{r.restart_every} frame(s)")
+        lines.append("  database: " + ", ".join(f"{k} = {v}" for k, v in f.database.items()))
+        lines.append(f"  elements: {', '.join(f.elements())}")
+        restart = f.restart()
+        lines.append(f"  frames written: {f.frames} of {r.frames + 1}"
+                     + ("" if restart is None else f"; restart state at frame {restart[1]}"))
+    summary = summarize(path)
+    lines.append("  summary over the averaging window:")
+    for k in COLUMNS:
+        lines.append(f"    {k:18s} {summary[k]:.6g}")
+    return "\n".join(lines)
+
+
+def plot(path: str | Path, outdir: str | Path) -> list[Path]:
+    """Figures of the recorded observables against time (matplotlib, the `plot` extra)."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    outdir = Path(outdir)
+    outdir.mkdir(parents=True, exist_ok=True)
+    with RunFile(path) as f:
+        t = f.time
+        series = {"min_gap": f.read("min_gap"),
+                  "polar_order": np.linalg.norm(f.read("polar_order"), axis=1),
+                  "lees_edwards_offset": f.read("lees_edwards_offset")}
+        avg = f.spec.run.average_from
+    out = []
+    for name, y in series.items():
+        fig, ax = plt.subplots(figsize=(5, 3.2))
+        ax.plot(t, y)
+        ax.axvline(avg, color="grey", lw=0.8, ls="--")
+        ax.set_xlabel("t")
+        ax.set_ylabel(name)
+        fig.tight_layout()
+        p = outdir / f"{Path(path).stem}_{name}.png"
+        fig.savefig(p, dpi=100)
+        plt.close(fig)
+        out.append(p)
+    return out
+
+
+__all__ = ["COLUMNS", "describe", "plot", "summarize"]

@@ -1,0 +1,88 @@
+"""Shared fixtures: tiny scenes (N = 8) so that run-file, command-line and scan tests stay
+fast, and helpers to compare run files."""
+
+import os
+import shutil
+import sys
+from pathlib import Path
+
+import h5py
+import numpy as np
+import pytest
+
+# N = 8 baseline squirmers (c = 0.1: L = 6.9 a), steps dt = 0.01, a frame every 0.02.
+TINY_SCENE = {"n": 8, "seed": 3, "dt": 0.01, "initial_min_gap": 0.6, "cutoff": 2.5}
+TINY_RUN = {"frame_interval": 0.02, "restart_every": 1,
+            "record": ["position", "orientation", "image"]}
+
+
+def _toml(v):
+    if isinstance(v, str):
+        return '"' + v + '"'
+    if isinstance(v, list):
+        return "[" + ", ".join(_toml(x) for x in v) + "]"
+    return repr(v)
+
+
+def tiny_text(t_end=0.2, average_from=0.1, **scene):
+    """A tiny scene file's text; keyword arguments override scene keys."""
+    s = {**TINY_SCENE, **scene}
+    r = {**TINY_RUN, "t_end": t_end, "average_from": average_from}
+    lines = ["[scene]", *(f"{k} = {_toml(v)}" for k, v in s.items()),
+             "[run]", *(f"{k} = {_toml(v)}" for k, v in r.items())]
+    return "\n".join(lines) + "\n"
+
+
+@pytest.fixture
+def tiny_scene(tmp_path):
+    """Write a tiny scene file; returns a function (path-returning) taking overrides."""
+
+    def make(name="tiny.toml", **kw):
+        p = tmp_path / name
+        p.write_text(tiny_text(**kw))
+        return p
+
+    return make
+
+
+def trajectory_datasets(path):
+    """Every time-dependent dataset of a run file: {path: array}."""
+    out = {}
+    with h5py.File(path, "r") as f:
+        for group in ("particles", "observables"):
+            def visit(name, obj, group=group):
+                if isinstance(obj, h5py.Dataset):
+                    out[f"{group}/{name}"] = obj[()]
+            f[group].visititems(visit)
+    return out
+
+
+def assert_same_trajectory(a, b):
+    da, db = trajectory_datasets(a), trajectory_datasets(b)
+    assert sorted(da) == sorted(db)
+    for k in da:
+        assert da[k].shape == db[k].shape, k
+        # Bit for bit: equal as arrays and the same bytes (NaN-safe, signed zeros).
+        assert da[k].tobytes() == db[k].tobytes(), k
+
+
+def executable():
+    """The squirmers-run executable next to this Python (pip install) or in build/cpp."""
+    here = Path(sys.executable).parent
+    for cand in (shutil.which("squirmers-run", path=str(here)), shutil.which("squirmers-run"),
+                 Path(__file__).parents[1] / "build" / "cpp" / "squirmers-run"):
+        if cand and os.access(cand, os.X_OK):
+            return str(cand)
+    return None
+
+
+def frames_on_disk(path):
+    """Frames already written by a running writer (no file lock: it holds one)."""
+    try:
+        with h5py.File(path, "r", locking=False) as f:
+            return f["particles/all/position/value"].shape[0]
+    except (OSError, KeyError):
+        return 0
+
+
+__all__ = ["assert_same_trajectory", "executable", "frames_on_disk", "np", "tiny_text"]

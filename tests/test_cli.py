@@ -1,0 +1,124 @@
+"""The command line: run (progress, resume, prepare), analyze, scan, db, and the error
+message of every class of bad input."""
+
+from pathlib import Path
+
+import pytest
+from conftest import assert_same_trajectory, tiny_text
+
+from squirmers import cli, runfile
+
+
+def run_cli(capsys, *argv):
+    rc = cli.main([str(a) for a in argv])
+    out, err = capsys.readouterr()
+    return rc, out, err
+
+
+def test_run_writes_a_run_file_with_plain_progress(tiny_scene, tmp_path, capsys):
+    out_path = tmp_path / "run.h5"
+    rc, out, err = run_cli(capsys, "run", tiny_scene(), "-o", out_path)
+    assert rc == 0, err
+    assert "11 frames" in out
+    # Not a terminal: plain lines (no carriage returns), the last one at 100 %.
+    assert "\r" not in err and "100.0%" in err and "time units/s" in err and "s left" in err
+    with runfile.RunFile(out_path) as f:
+        assert f.frames == 11
+
+
+def test_prepare_then_resume_equals_run(tiny_scene, tmp_path, capsys):
+    a, b = tmp_path / "a.h5", tmp_path / "b.h5"
+    assert run_cli(capsys, "run", "-q", tiny_scene(), "-o", a)[0] == 0
+    rc, out, _ = run_cli(capsys, "run", tiny_scene(), "-o", b, "--prepare")
+    assert rc == 0 and "squirmers-run" in out
+    with runfile.RunFile(b) as f:
+        assert f.frames == 0
+    assert run_cli(capsys, "run", "-q", "--resume", b)[0] == 0
+    assert_same_trajectory(a, b)
+    # Resuming a finished run changes nothing.
+    assert run_cli(capsys, "run", "-q", "--resume", b)[0] == 0
+    assert_same_trajectory(a, b)
+
+
+def test_analyze_prints_the_summary_and_writes_figures(tiny_scene, tmp_path, capsys):
+    path = tmp_path / "run.h5"
+    run_cli(capsys, "run", "-q", tiny_scene(), "-o", path)
+    rc, out, _ = run_cli(capsys, "analyze", path, "--figures", tmp_path / "fig")
+    assert rc == 0
+    assert "N = 8" in out and "frames written: 11 of 11" in out
+    assert "polar_order_mean" in out and "window_frames" in out
+    assert len(list((tmp_path / "fig").glob("*.png"))) == 3
+
+
+def test_db_says_it_is_not_available_yet(capsys):
+    rc, _, err = run_cli(capsys, "db")
+    assert rc == 2
+    assert "not available yet: the pair database issue" in err
+
+
+@pytest.mark.parametrize("scene, message", [
+    ("[scene]\nfoo = 1\n", "unknown scene keys: scene.foo (allowed: G_bh"),
+    ("[scnee]\nn = 8\n", "unknown scene file tables: scnee (allowed: scene, run)"),
+    ("[run]\nt_ned = 1.0\n", "unknown run keys: run.t_ned"),
+    # (core::concat prints 17 digits: [9.9999999999999998e-13, 0.59999999999999998])
+    ("[scene]\nc = 0.9\n", "scene.c must lie in [9.99"),
+    ("[scene]\nalpha2 = -1.0\n", "scene.alpha2 must be > 0"),
+    ("[scene]\nSq = -1.0\n", "scene.Sq must be >= 0"),
+    ("[run]\naverage_from = 200.0\n", "run.average_from must lie in [0, 100]"),
+    ("[run]\nframe_interval = 0.0025\n", "run.frame_interval must be a whole number of steps"),
+    ("[scene]\nn = \"eight\"\n", "scene.n must be an integer, got 'eight' (str)"),
+    ("[scene]\nc = \"0.1\"\n", "scene.c must be a number, got '0.1' (str)"),
+    ("[scene]\ngravity = [0, 1]\n", "scene.gravity must be a list of 3 numbers"),
+    ("[scene]\nintegrator = \"euler\"\n", "scene.integrator must be one of ab4, dopri5"),
+    ("[run]\nrecord = [\"velocity\"]\n", "run.record entries must be among position"),
+    ("[scene]\nn = 8\nn = 9\n", "not valid TOML"),
+])
+def test_bad_scene_files_name_the_key_and_range(tmp_path, capsys, scene, message):
+    p = tmp_path / "bad.toml"
+    p.write_text(scene)
+    rc, _, err = run_cli(capsys, "run", p, "-o", tmp_path / "run.h5")
+    assert rc == 2
+    assert message in err
+    assert str(p) in err
+    assert not (tmp_path / "run.h5").exists()
+
+
+def test_bad_paths_and_run_files(tiny_scene, tmp_path, capsys):
+    rc, _, err = run_cli(capsys, "run", tmp_path / "none.toml", "-o", tmp_path / "r.h5")
+    assert rc == 2 and "cannot read scene file" in err
+    rc, _, err = run_cli(capsys, "run", tiny_scene(), "-o", tmp_path / "no" / "dir" / "r.h5")
+    assert rc == 2 and "cannot create run file" in err
+    foreign = tmp_path / "foreign.h5"
+    foreign.write_text("not hdf5")
+    rc, _, err = run_cli(capsys, "run", "--resume", foreign)
+    assert rc == 2 and "is not an HDF5 file" in err
+    rc, _, err = run_cli(capsys, "analyze", foreign)
+    assert rc == 2 and "is not an HDF5 file" in err
+    rc, _, err = run_cli(capsys, "run", tiny_scene())
+    assert rc == 2 and "needs a scene file and -o" in err
+
+
+def test_unwritable_output_is_an_error(tiny_scene, tmp_path, capsys):
+    ro = tmp_path / "ro"
+    ro.mkdir()
+    ro.chmod(0o500)
+    try:
+        probe = ro / "probe"
+        try:
+            probe.write_text("")  # root ignores permissions: use a folder nobody can write
+            target = Path("/proc/squirmers-test-run.h5")
+        except PermissionError:
+            target = ro / "run.h5"
+        rc, _, err = run_cli(capsys, "run", tiny_scene(), "-o", target)
+        assert rc == 2 and "cannot create run file" in err
+    finally:
+        ro.chmod(0o700)
+
+
+def test_overlapping_explicit_start_is_a_value_error(tmp_path, capsys):
+    p = tmp_path / "overlap.toml"
+    p.write_text(tiny_text(n=2, initial="explicit", cutoff=float("inf"),
+                           positions=[[1.0, 1.0, 1.0], [2.5, 1.0, 1.0]],
+                           orientations=[[1.0, 0.0, 0.0], [0.0, 1.0, 0.0]]))
+    rc, _, err = run_cli(capsys, "run", p, "-o", tmp_path / "r.h5")
+    assert rc == 2 and "overlap" in err

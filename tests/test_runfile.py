@@ -1,0 +1,241 @@
+"""Run files: layout (H5MD), exact restarts after SIGKILL (Python driver and squirmers-run),
+the executable and the Python driver agreeing bit for bit, MDAnalysis reading the
+trajectory, the stored scene reproducing the run, and bad run files."""
+
+import os
+import signal
+import subprocess
+import sys
+import time
+
+import h5py
+import numpy as np
+import pytest
+from conftest import assert_same_trajectory, executable, frames_on_disk, tiny_text
+
+from squirmers import driver, runfile, scene_file
+
+
+def tiny(**kw):
+    return scene_file.loads(tiny_text(**kw))
+
+
+def test_layout_is_h5md_with_lees_edwards_edges_and_images(tmp_path):
+    path = tmp_path / "run.h5"
+    frames = driver.run(tiny(), path)
+    assert frames == 11  # frames 0..10 of t = 0-0.2 every 0.02
+    with h5py.File(path, "r") as f:
+        assert list(f["h5md"].attrs["version"]) == [1, 1]
+        assert f["h5md/creator"].attrs["name"] == "squirmers"
+        assert "name" in f["h5md/author"].attrs
+        box = f["particles/all/box"]
+        assert box.attrs["dimension"] == 3
+        assert list(box.attrs["boundary"]) == ["periodic"] * 3
+        edges = box["edges/value"][()]
+        t = box["edges/time"][()]
+        L = tiny().scene.to_core().side  # the engine's L (std::cbrt)
+        assert edges.shape == (11, 3, 3)
+        # Lees-Edwards offset delta = (shear rate L t) mod L in the (b, x) entry (model.md §4).
+        np.testing.assert_allclose(edges[:, 1, 0], np.mod(L * t, L), rtol=0, atol=1e-12)
+        np.testing.assert_array_equal(edges[:, 0], np.tile([L, 0, 0], (11, 1)))
+        for name in ("position", "orientation", "image"):
+            g = f[f"particles/all/{name}"]
+            assert g["value"].shape == (11, 8, 3)
+            assert g["value"].chunks is not None and g["value"].maxshape[0] is None
+            np.testing.assert_array_equal(g["time"][()], t)
+            np.testing.assert_array_equal(g["step"][()], 2 * np.arange(11))
+        x = f["particles/all/position/value"][()]
+        assert x.min() >= 0 and x.max() < L
+        e = f["particles/all/orientation/value"][()]
+        # Unit orientations to round-off (renormalised every step).
+        np.testing.assert_allclose(np.linalg.norm(e, axis=2), 1.0, atol=1e-15)
+        for name in ("min_gap", "lees_edwards_offset", "polar_order"):
+            assert f[f"observables/{name}/value"].shape[0] == 11
+        np.testing.assert_array_equal(f["observables/lees_edwards_offset/value"][()], edges[:, 1, 0])
+        np.testing.assert_allclose(f["observables/polar_order/value"][()], e.mean(axis=1),
+                                   rtol=0, atol=1e-15)
+        assert f["restart"].attrs["current"] in (0, 1)
+
+
+def test_images_unwrap_to_a_continuous_trajectory(tmp_path):
+    # Over one frame (0.02) nothing moves more than |u| dt ~ L * 0.02 < 0.2 a, so the
+    # unwrapped positions x + image . edges must change by less than that between frames.
+    path = tmp_path / "run.h5"
+    driver.run(tiny(t_end=1.0), path)
+    with h5py.File(path, "r") as f:
+        x = f["particles/all/position/value"][()]
+        img = f["particles/all/image/value"][()]
+        edges = f["particles/all/box/edges/value"][()]
+    unwrapped = x + np.einsum("mnk,mkj->mnj", img.astype(float), edges)
+    assert np.abs(np.diff(unwrapped, axis=0)).max() < 0.2
+
+
+def test_interrupted_and_resumed_python_run_is_bit_for_bit(tmp_path):
+    ref, cut = tmp_path / "ref.h5", tmp_path / "cut.h5"
+    driver.run(tiny(), ref)
+    driver.prepare(tiny(), cut)
+    assert driver.execute(cut, stop_after=4) == 4
+    assert driver.execute(cut) == 11
+    assert_same_trajectory(ref, cut)
+
+
+def _kill_midway(cmd, path, total):
+    """Start cmd, SIGKILL it once the file shows a few frames (but not all), return."""
+    proc = subprocess.Popen(cmd, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    deadline = time.monotonic() + 120
+    while frames_on_disk(path) < 3 and time.monotonic() < deadline and proc.poll() is None:
+        time.sleep(0.005)
+    proc.send_signal(signal.SIGKILL)
+    proc.wait()
+    return proc.returncode
+
+
+# Long enough that a kill lands midway: 301 frames of a tiny scene (frame writes dominate).
+LONG = {"t_end": 6.0, "average_from": 1.0}
+
+
+def test_sigkilled_python_run_resumes_bit_for_bit(tmp_path):
+    ref, cut = tmp_path / "ref.h5", tmp_path / "cut.h5"
+    driver.run(tiny(**LONG), ref)
+    driver.prepare(tiny(**LONG), cut)
+    rc = _kill_midway([sys.executable, "-m", "squirmers", "run", "-q", "--resume", str(cut)],
+                      cut, 301)
+    assert rc == -signal.SIGKILL
+    with runfile.RunFile(cut) as f:  # readable after the kill
+        killed_at = f.frames
+        restart = f.restart()
+    assert restart is not None and 0 < killed_at < 301
+    assert driver.execute(cut) == 301
+    assert_same_trajectory(ref, cut)
+
+
+needs_exe = pytest.mark.skipif(executable() is None,
+                               reason="squirmers-run not built (HDF5 C library not found)")
+
+
+@needs_exe
+def test_executable_and_python_driver_agree_bit_for_bit(tmp_path):
+    py, cpp = tmp_path / "py.h5", tmp_path / "cpp.h5"
+    driver.run(tiny(), py)
+    driver.prepare(tiny(), cpp)
+    r = subprocess.run([executable(), "--quiet", str(cpp)], capture_output=True, text=True)
+    assert r.returncode == 0, r.stderr
+    assert_same_trajectory(py, cpp)
+    # The executable also resumes a run the Python driver left half done, and vice versa.
+    half = tmp_path / "half.h5"
+    driver.prepare(tiny(), half)
+    driver.execute(half, stop_after=5)
+    assert subprocess.run([executable(), "--quiet", str(half)]).returncode == 0
+    assert_same_trajectory(py, half)
+
+
+@needs_exe
+def test_sigkilled_executable_resumes_bit_for_bit(tmp_path):
+    ref, cut = tmp_path / "ref.h5", tmp_path / "cut.h5"
+    driver.run(tiny(**LONG), ref)
+    driver.prepare(tiny(**LONG), cut)
+    rc = _kill_midway([executable(), "--quiet", str(cut)], cut, 301)
+    assert rc == -signal.SIGKILL
+    with runfile.RunFile(cut) as f:
+        assert 0 < f.frames < 301
+    r = subprocess.run([executable(), "--quiet", str(cut)], capture_output=True, text=True)
+    assert r.returncode == 0, r.stderr
+    assert_same_trajectory(ref, cut)
+
+
+def test_mdanalysis_reads_the_trajectory(tmp_path):
+    mda = pytest.importorskip("MDAnalysis")
+    path = tmp_path / "run.h5"
+    driver.run(tiny(), path)
+    u = mda.Universe.empty(8, trajectory=True)
+    u.load_new(str(path), format="H5MD", convert_units=False)
+    assert u.trajectory.n_frames == 11
+    with h5py.File(path, "r") as f:
+        x = f["particles/all/position/value"][()]
+        edges = f["particles/all/box/edges/value"][()]
+    L = tiny().scene.side
+    for ts in u.trajectory:
+        # MDAnalysis keeps float32 positions: agreement to float32 round-off of |x| < L.
+        np.testing.assert_allclose(ts.positions, x[ts.frame], rtol=0, atol=L * 2e-7)
+        np.testing.assert_allclose(ts.dimensions[:3], np.linalg.norm(edges[ts.frame], axis=1),
+                                   rtol=2e-7)
+
+
+def test_stored_scene_reproduces_the_run(tmp_path):
+    first, again, from_text = tmp_path / "a.h5", tmp_path / "b.h5", tmp_path / "c.h5"
+    driver.run(tiny(Sq=2.0, beta=-1.0), first)
+    with runfile.RunFile(first) as f:
+        spec, text = f.spec, f.scene_text
+    assert spec == scene_file.loads(text)
+    assert spec.scene.Sq == 2.0 and spec.scene.beta == -1.0
+    driver.run(spec, again)
+    driver.run(scene_file.loads(text), from_text)
+    assert_same_trajectory(first, again)
+    assert_same_trajectory(first, from_text)
+
+
+def test_scene_file_round_trip_keeps_every_field():
+    spec = tiny(G_bh=10.0, gravity=[0.0, -1.0, 0.0], integrator="dopri5", tol=1e-7)
+    assert scene_file.loads(scene_file.dumps(spec)) == spec
+    still = scene_file.loads("[scene]\nSq = inf\n")
+    assert still.scene.J_sq == 1e-2 and still.scene.J_sh is None
+    off = scene_file.loads("[scene]\nJ_sh = 0.0\n")
+    assert scene_file.loads(scene_file.dumps(off)) == off
+
+
+def test_bad_run_files_are_named(tmp_path):
+    missing = tmp_path / "missing.h5"
+    with pytest.raises(ValueError, match="does not exist"):
+        runfile.RunFile(missing)
+    corrupt = tmp_path / "corrupt.h5"
+    corrupt.write_bytes(os.urandom(300))
+    with pytest.raises(ValueError, match="is not an HDF5 file"):
+        runfile.RunFile(corrupt)
+    # An HDF5 signature followed by garbage (a damaged file).
+    damaged = tmp_path / "damaged.h5"
+    damaged.write_bytes(b"\x89HDF\r\n\x1a\n" + os.urandom(200))
+    with pytest.raises(ValueError, match="cannot be opened as a run file .*corrupt HDF5"):
+        runfile.RunFile(damaged)
+    foreign = tmp_path / "foreign.h5"
+    with h5py.File(foreign, "w") as f:
+        f["x"] = 1
+    with pytest.raises(ValueError, match="not a squirmers run file"):
+        runfile.RunFile(foreign)
+    future = tmp_path / "future.h5"
+    driver.prepare(tiny(), future)
+    with h5py.File(future, "r+") as f:
+        f.attrs["squirmers_run_file"] = np.int64(99)
+    with pytest.raises(ValueError, match="run file format 99"):
+        runfile.RunFile(future)
+    other_db = tmp_path / "other_db.h5"
+    driver.prepare(tiny(), other_db)
+    with h5py.File(other_db, "r+") as f:
+        f["parameters/database"].attrs["resistance"] = "table near_pieces=1"
+    with pytest.raises(ValueError, match="database resistance is 'table near_pieces=1'"):
+        driver.execute(other_db)
+    with pytest.raises(ValueError, match="exists: resume it"):
+        driver.prepare(tiny(), other_db)
+    with pytest.raises(ValueError, match="cannot create run file"):
+        driver.prepare(tiny(), tmp_path / "no" / "such" / "dir" / "run.h5")
+
+
+@needs_exe
+def test_executable_names_bad_run_files(tmp_path):
+    corrupt = tmp_path / "corrupt.h5"
+    corrupt.write_bytes(os.urandom(300))
+    foreign = tmp_path / "foreign.h5"
+    with h5py.File(foreign, "w") as f:
+        f["x"] = 1
+    other_db = tmp_path / "other_db.h5"
+    driver.prepare(tiny(), other_db)
+    with h5py.File(other_db, "r+") as f:
+        f["parameters/database"].attrs["squirming_model"] = "pair database v0"
+    for path, message in ((tmp_path / "missing.h5", "not a readable HDF5 file"),
+                          (corrupt, "not a readable HDF5 file"),
+                          (foreign, "not a squirmers run file"),
+                          (other_db, "database squirming_model is 'pair database v0'")):
+        r = subprocess.run([executable(), str(path)], capture_output=True, text=True)
+        assert r.returncode == 2, (path, r.stderr)
+        assert message in r.stderr, r.stderr
+    r = subprocess.run([executable()], capture_output=True, text=True)
+    assert r.returncode == 2 and "usage" in r.stderr
