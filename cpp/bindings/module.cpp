@@ -11,6 +11,7 @@ void bind_resistance(py::module_& m);
 void bind_box(py::module_& m);
 void bind_dynamics(py::module_& m);
 void bind_run(py::module_& m);
+void bind_stress(py::module_& m);
 
 PYBIND11_MODULE(_core, m) {
   m.doc() = "squirmers C++ core (see ARCHITECTURE.md)";
@@ -20,4 +21,5 @@ PYBIND11_MODULE(_core, m) {
   bind_box(m);
   bind_dynamics(m);
   bind_run(m);
+  bind_stress(m);
 }
