@@ -47,7 +47,10 @@ def test_analyze_prints_the_summary_and_writes_figures(tiny_scene, tmp_path, cap
     assert rc == 0
     assert "N = 8" in out and "frames written: 11 of 11" in out
     assert "polar_order_mean" in out and "window_frames" in out
-    assert len(list((tmp_path / "fig").glob("*.png"))) == 3
+    assert "H_xy[total]" in out and "eta_xy" in out and "phi1" in out
+    figures = sorted(p.name for p in (tmp_path / "fig").glob("*.png"))
+    assert figures == ["run_H_xy.png", "run_N1.png", "run_lees_edwards_offset.png",
+                       "run_min_gap.png", "run_polar_order.png"]
 
 
 def test_db_says_it_is_not_available_yet(capsys):

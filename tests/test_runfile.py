@@ -57,6 +57,24 @@ def test_layout_is_h5md_with_lees_edwards_edges_and_images(tmp_path):
         assert f["restart"].attrs["current"] in (0, 1)
 
 
+def test_recorded_stress_is_the_stress_of_the_recorded_configuration(tmp_path):
+    from squirmers import stress, summary
+
+    path = tmp_path / "run.h5"
+    driver.run(tiny(G_bh=10.0), path)
+    with runfile.RunFile(path) as f:
+        record = summary.rheology_record(f)
+        spec = f.spec
+    ev = stress.StressEvaluator(spec.scene)
+    for k in (0, 5, 10):
+        ps = ev(record.positions[k], record.orientations[k], record.t[k])
+        pieces = np.stack([getattr(ps, p).mean(axis=0) for p in stress.PIECES])
+        # The unwrapped positions come back from wrapped + image.edges (round-off ~1e-15 a);
+        # the stress pieces are smooth in them: agreement to 1e-10 relative is ample.
+        np.testing.assert_allclose(record.pieces[k], pieces, rtol=1e-10, atol=1e-12)
+        np.testing.assert_allclose(record.U[k], ps.U.mean(axis=0), rtol=1e-10, atol=1e-12)
+
+
 def test_images_unwrap_to_a_continuous_trajectory(tmp_path):
     # Over one frame (0.02) nothing moves more than |u| dt ~ L * 0.02 < 0.2 a, so the
     # unwrapped positions x + image . edges must change by less than that between frames.

@@ -24,6 +24,14 @@ py::dict frame_dict(const Frame& f) {
   d["offset"] = f.offset;
   d["min_gap"] = f.min_gap;
   d["polar_order"] = core::Vec3(f.polar_order);
+  if (f.has_stress) {
+    // (7, 3, 3): the pieces' particle averages, in stress.PIECES order.
+    py::array_t<double> p({py::ssize_t(stress::kNumPieces), py::ssize_t(3), py::ssize_t(3)});
+    std::copy(f.pieces.data(), f.pieces.data() + 9 * stress::kNumPieces, p.mutable_data());
+    d["stress_pieces"] = p;
+    d["velocity"] = core::Vec3(f.U);
+    d["angular_velocity"] = core::Vec3(f.W);
+  }
   return d;
 }
 
@@ -75,6 +83,7 @@ void bind_run(py::module_& m) {
       .def_readwrite("average_from", &Settings::average_from)
       .def_readwrite("frame_interval", &Settings::frame_interval)
       .def_readwrite("restart_every", &Settings::restart_every)
+      .def_readwrite("stress", &Settings::stress)
       .def("validate", &Settings::validate, py::arg("scene"))
       .def_property_readonly("frames", &Settings::frames);
 

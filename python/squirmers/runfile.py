@@ -18,6 +18,9 @@ The same layout is read and extended by the standalone executable (cpp/squirmers
     /observables/min_gap              value (M,)  smallest surface gap r/a - 2
     /observables/lees_edwards_offset  value (M,)  delta(t)
     /observables/polar_order          value (M, 3) mean orientation
+    /observables/stress_pieces        value (M, 7, 3, 3) particle averages of the stress
+                                      pieces (squirmers.stress.PIECES order; H = their sum)
+    /observables/velocity             value (M, 3) mean U*;  angular_velocity: mean Omega*
     /restart                          attr current = -1 (none), 0 or 1; slot0/, slot1/
 
 Every element has value/step/time datasets, chunked and resizable along the frames. A
@@ -52,7 +55,11 @@ ELEMENTS = {
     "observables/min_gap": (lambda n: (), np.float64),
     "observables/lees_edwards_offset": (lambda n: (), np.float64),
     "observables/polar_order": (lambda n: (3,), np.float64),
+    "observables/stress_pieces": (lambda n: (7, 3, 3), np.float64),
+    "observables/velocity": (lambda n: (3,), np.float64),
+    "observables/angular_velocity": (lambda n: (3,), np.float64),
 }
+_STRESS = ("stress_pieces", "velocity", "angular_velocity")
 _MAX_VECTORS = 4  # the integrators' memory: at most 4 vectors of 6N (AB4 history)
 
 
@@ -69,6 +76,8 @@ def _elements_for(spec: _sf.RunSpec, periodic: bool) -> list[str]:
         if path.startswith("particles/all/") and name in _sf.RECORDABLE and name not in spec.run.record:
             continue
         if name == "edges" and not periodic:
+            continue
+        if name in _STRESS and "stress" not in spec.run.record:
             continue
         out.append(path)
     return out
@@ -141,6 +150,7 @@ def create(path: str | Path, spec: _sf.RunSpec, overwrite: bool = False) -> None
         run.attrs["frame_interval"] = np.float64(spec.run.frame_interval)
         run.attrs["restart_every"] = np.int64(spec.run.restart_every)
         run.attrs["record"] = list(spec.run.record)
+        run.attrs["stress"] = np.int64("stress" in spec.run.record)
         db = f.create_group("parameters/database")
         for key, value in database_identity().items():
             db.attrs[key] = value
@@ -283,6 +293,9 @@ class RunFile:
             "observables/lees_edwards_offset": frame["offset"],
             "observables/polar_order": frame["polar_order"],
         }
+        for name in _STRESS:
+            if name in frame:
+                values[f"observables/{name}"] = frame[name]
         for p in self.elements():
             g = self._f[p]
             for d, v in (("value", values[p]), ("step", frame["step"]), ("time", frame["t"])):

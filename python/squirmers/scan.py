@@ -200,7 +200,7 @@ def run_scan(scan: Scan, outdir: str | Path, workers: Optional[int] = None,
         rows.append(row)
     table = outdir / "scan.csv"
     with table.open("w", newline="") as fh:
-        writer = csv.DictWriter(fh, fieldnames=list(rows[0]))
+        writer = csv.DictWriter(fh, fieldnames=list(dict.fromkeys(k for r in rows for k in r)))
         writer.writeheader()
         writer.writerows(rows)
     figures = _plot(rows, params, outdir) if plots else []
@@ -208,14 +208,17 @@ def run_scan(scan: Scan, outdir: str | Path, workers: Optional[int] = None,
 
 
 def _plot(rows: list[dict], params: list[str], outdir: Path) -> list[Path]:
-    """Each summary column against each numeric scanned parameter: seed mean, min-max bar."""
+    """H (H_xy, its symmetric and antisymmetric parts), eta_xy, phi1, phi2 (or, without
+    stress, the gap and polar order) against each numeric scanned parameter: the mean over
+    seeds with a min-max bar."""
     import matplotlib
 
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
     import numpy as np
 
-    columns = [c for c in _summary.COLUMNS if c not in ("frames", "t_last", "window_frames")]
+    rheo = ("H_xy[total]", "H_sym[total]", "H_anti[total]", "eta_xy", "phi1", "phi2")
+    columns = [c for c in rheo if c in rows[0]] or ["min_gap_mean", "polar_order_mean"]
     out = []
     for p in params:
         xs = sorted({r[p] for r in rows if isinstance(r[p], (int, float))})

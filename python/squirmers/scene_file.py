@@ -14,7 +14,8 @@
     average_from = 20.0     # averages over [average_from, t_end]
     frame_interval = 0.1    # simulated time between recorded frames
     restart_every = 1       # frames between restart states
-    record = ["position", "orientation"]   # particle elements; observables always
+    record = ["position", "orientation", "stress"]   # also "image"; the geometric
+                                                     # observables are always recorded
 
 Defaults are the paper's baseline (Ishikawa & Pedley 2007 §3: N = 64, c = 0.1, Sq = 1,
 beta = 5, J_sh = 1e-2, alpha2 = 1000, t = 0-100, averages over 20-100). The baseline
@@ -38,7 +39,7 @@ except ImportError:  # Python < 3.11
 from . import _core
 from .scene import Scene
 
-RECORDABLE = ("position", "orientation", "image")
+RECORDABLE = ("position", "orientation", "image", "stress")
 
 #: The paper's baseline, on top of the engine's Scene defaults.
 BASELINE_SCENE: dict[str, Any] = {"n": 64, "c": 0.1, "Sq": 1.0, "beta": 5.0, "alpha2": 1000.0}
@@ -54,13 +55,14 @@ _ARRAYS = {"positions", "orientations"}
 class RunSettings:
     """Run length [0, t_end], averaging window [average_from, t_end], frame interval (all in
     the scene's time unit), restart states every ``restart_every`` frames and the particle
-    elements recorded (``position`` is always written; ``orientation``, ``image``)."""
+    elements recorded (``position`` is always written; ``orientation``, ``image``) and
+    whether the particle stress is evaluated at every frame (``stress``)."""
 
     t_end: float = 100.0
     average_from: float = 20.0
     frame_interval: float = 0.1
     restart_every: int = 1
-    record: tuple[str, ...] = ("position", "orientation")
+    record: tuple[str, ...] = ("position", "orientation", "stress")
 
     def to_core(self) -> _core.run.Settings:
         s = _core.run.Settings()
@@ -68,6 +70,7 @@ class RunSettings:
         s.average_from = float(self.average_from)
         s.frame_interval = float(self.frame_interval)
         s.restart_every = int(self.restart_every)
+        s.stress = "stress" in self.record
         return s
 
     @property

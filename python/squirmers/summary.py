@@ -1,9 +1,11 @@
 """What a run file holds, averaged over its averaging window [average_from, t_end]:
 the table ``squirmers analyze`` prints and ``squirmers scan`` collects per run.
 
-Until the stress observables (squirmers.analysis, the rheology issue) land, the columns are
-the geometric observables every run file records: the smallest surface gap and the polar
-order |<e>| (the mean orientation's length), averaged over the frames in the window.
+Columns: the geometric observables every run file records (smallest surface gap, polar
+order |<e>|) and, when the run recorded the stress, the rheology of squirmers.analysis
+(``analysis.summarize``: H_xy, H_yx, their symmetric and antisymmetric parts and normal
+stress differences N1, N2 of the total H and of its three contributions, eta_xy, eta_yx,
+phi1, phi2, U*, Omega*), each with ``<name>_err``, the block-average standard error.
 """
 
 from __future__ import annotations
@@ -19,18 +21,46 @@ COLUMNS = ("frames", "t_last", "window_frames", "min_gap_mean", "min_gap_min",
            "polar_order_mean", "polar_order_std")
 
 
+def rheology_record(f: RunFile):
+    """The run file's stress observables as a squirmers.stress.RheologyRecord (for
+    squirmers.analysis), or None when the run did not record the stress."""
+    from .stress import RheologyRecord
+
+    if "observables/stress_pieces" not in f.h5:
+        return None
+    m = f.frames
+    x = f.read("position")
+    if "particles/all/image" in f.h5 and "particles/all/box/edges" in f.h5:
+        x = x + np.einsum("mnk,mkj->mnj", f.read("image").astype(float), f.read("edges"))
+    e = f.read("orientation") if "particles/all/orientation" in f.h5 else np.zeros_like(x)
+    return RheologyRecord(scene=f.spec.scene, t=f.time, pieces=f.read("stress_pieces"),
+                          U=f.read("velocity"), W=f.read("angular_velocity"),
+                          min_gap=f.read("min_gap"), state_t=f.time[:m], positions=x,
+                          orientations=e)
+
+
 def summarize(path: str | Path) -> dict[str, float]:
     """Averages over the frames with t in [average_from, t_end] (all present frames if
     the run stopped before average_from: window_frames = 0 then, and the means are NaN)."""
+    from . import analysis
+
     with RunFile(path) as f:
         spec = f.spec
         t = f.time
         gap = f.read("min_gap")
         polar = np.linalg.norm(f.read("polar_order"), axis=1) if len(t) else np.zeros(0)
+        record = rheology_record(f)
     # Frame times are k * frame_interval exactly up to round-off; half an interval of slack.
     window = t >= spec.run.average_from - 0.5 * spec.run.frame_interval
     w = int(window.sum())
     nan = float("nan")
+    rheo: dict[str, float] = {}
+    if record is not None and w >= 2:
+        # Block averages: 8 blocks (analysis' default) when the window has 8 frames or more.
+        table = analysis.summarize(record, t_from=float(t[window][0]), n_blocks=min(8, w))
+        for k, (mean, err) in table.items():
+            rheo[k] = mean
+            rheo[f"{k}_err"] = err
     return {
         "frames": int(len(t)),
         "t_last": float(t[-1]) if len(t) else nan,
@@ -39,6 +69,7 @@ def summarize(path: str | Path) -> dict[str, float]:
         "min_gap_min": float(gap.min()) if len(gap) else nan,
         "polar_order_mean": float(polar[window].mean()) if w else nan,
         "polar_order_std": float(polar[window].std()) if w else nan,
+        **rheo,
     }
 
 
@@ -63,9 +94,12 @@ def describe(path: str | Path) -> str:
         lines.append(f"  frames written: {f.frames} of {r.frames + 1}"
                      + ("" if restart is None else f"; restart state at frame {restart[1]}"))
     summary = summarize(path)
-    lines.append("  summary over the averaging window:")
-    for k in COLUMNS:
-        lines.append(f"    {k:18s} {summary[k]:.6g}")
+    lines.append("  summary over the averaging window (mean, block-average standard error):")
+    for k, v in summary.items():
+        if k.endswith("_err"):
+            continue
+        err = summary.get(f"{k}_err")
+        lines.append(f"    {k:22s} {v: .6g}" + ("" if err is None else f"  +- {err:.2g}"))
     return "\n".join(lines)
 
 
@@ -83,6 +117,10 @@ def plot(path: str | Path, outdir: str | Path) -> list[Path]:
         series = {"min_gap": f.read("min_gap"),
                   "polar_order": np.linalg.norm(f.read("polar_order"), axis=1),
                   "lees_edwards_offset": f.read("lees_edwards_offset")}
+        if "observables/stress_pieces" in f.h5:
+            H = f.read("stress_pieces").sum(axis=1)
+            series["H_xy"] = H[:, 0, 1]
+            series["N1"] = H[:, 0, 0] - H[:, 1, 1]
         avg = f.spec.run.average_from
     out = []
     for name, y in series.items():

@@ -12,10 +12,11 @@ namespace {
 constexpr std::int64_t kFormatVersion = 1;
 
 // Time-dependent elements (H5MD: value/step/time) a run file may hold.
-const std::array<const char*, 7> kElements = {
-    "particles/all/position",  "particles/all/image",         "particles/all/orientation",
-    "particles/all/box/edges", "observables/min_gap",         "observables/lees_edwards_offset",
-    "observables/polar_order"};
+const std::array<const char*, 10> kElements = {
+    "particles/all/position",       "particles/all/image",         "particles/all/orientation",
+    "particles/all/box/edges",      "observables/min_gap",         "observables/lees_edwards_offset",
+    "observables/polar_order",      "observables/stress_pieces",   "observables/velocity",
+    "observables/angular_velocity"};
 
 dynamics::DomainType domain_from(const std::string& s) {
   if (s == "periodic") return dynamics::DomainType::Periodic;
@@ -125,6 +126,7 @@ run::Settings RunFile::settings() const {
   r.average_from = read_attr_double(g, "average_from");
   r.frame_interval = read_attr_double(g, "frame_interval");
   r.restart_every = static_cast<long>(read_attr_int(g, "restart_every"));
+  r.stress = read_attr_int(g, "stress") != 0;
   return r;
 }
 
@@ -210,6 +212,15 @@ void RunFile::append(const run::Frame& f) {
   if (have("observables/polar_order")) {
     const std::array<double, 3> p = {f.polar_order.x(), f.polar_order.y(), f.polar_order.z()};
     append_element(file_, "observables/polar_order", H5T_NATIVE_DOUBLE, p.data(), f.step, f.t);
+  }
+  if (f.has_stress) {
+    if (have("observables/stress_pieces"))
+      append_element(file_, "observables/stress_pieces", H5T_NATIVE_DOUBLE, f.pieces.data(), f.step, f.t);
+    const std::array<double, 3> u = {f.U.x(), f.U.y(), f.U.z()}, w = {f.W.x(), f.W.y(), f.W.z()};
+    if (have("observables/velocity"))
+      append_element(file_, "observables/velocity", H5T_NATIVE_DOUBLE, u.data(), f.step, f.t);
+    if (have("observables/angular_velocity"))
+      append_element(file_, "observables/angular_velocity", H5T_NATIVE_DOUBLE, w.data(), f.step, f.t);
   }
   if (H5Fflush(file_, H5F_SCOPE_GLOBAL) < 0) throw std::runtime_error(path_ + ": flush failed");
 }

@@ -19,7 +19,9 @@ dynamics::Scene checked(dynamics::Scene scene, const Settings& settings) {
 }  // namespace
 
 Runner::Runner(dynamics::Scene scene, Settings settings)
-    : settings_(settings), sim_(checked(std::move(scene), settings)) {}
+    : settings_(settings), sim_(checked(std::move(scene), settings)) {
+  if (settings_.stress) stress_.emplace(stress::make_evaluator(sim_.scene()));
+}
 
 Frame Runner::next_frame() {
   if (done()) throw std::logic_error("Runner::next_frame: the run is complete");
@@ -75,6 +77,13 @@ Frame Runner::frame(long index, double min_gap) const {
     }
   }
   f.polar_order = s.e.colwise().sum().transpose() / static_cast<double>(n);
+  if (stress_) {
+    const stress::ParticleStress ps = stress_->evaluate(s.x, s.e, s.offset);
+    f.has_stress = true;
+    f.pieces = stress::average_pieces(ps);
+    f.U = ps.U.colwise().mean().transpose();
+    f.W = ps.W.colwise().mean().transpose();
+  }
   return f;
 }
 

@@ -7,9 +7,11 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 
 #include "squirmers/dynamics/simulation.hpp"
 #include "squirmers/run/settings.hpp"
+#include "squirmers/stress/rheometer.hpp"
 
 namespace squirmers::run {
 
@@ -27,6 +29,11 @@ struct Frame {
   double offset = 0.0;     // Lees–Edwards image offset δ(t), a
   double min_gap = 0.0;    // smallest surface gap r/a − 2 (minimum image), +∞ if N = 1
   core::Vec3 polar_order;  // (1/N) Σ e_i
+  // With Settings::stress: the particle averages of the seven stress pieces (rows in the
+  // order of stress::ParticleStress, each a row-major 3 × 3; μa³γ̇ per particle) and of U*, Ω*.
+  bool has_stress = false;
+  Eigen::Matrix<double, stress::kNumPieces, 9, Eigen::RowMajor> pieces;
+  core::Vec3 U, W;
 };
 
 class Runner {
@@ -47,6 +54,7 @@ class Runner {
   Frame frame(long index, double min_gap) const;
   Settings settings_;
   dynamics::Simulation sim_;
+  std::optional<stress::StressEvaluator> stress_;
   long next_ = 0;
 };
 

@@ -13,6 +13,7 @@ struct Settings {
   double average_from = 20.0;    // observables are averaged over [average_from, t_end]
   double frame_interval = 0.1;   // simulated time between recorded frames
   long restart_every = 1;        // frames between saved restart states (the last is always saved)
+  bool stress = true;            // evaluate the particle stress (stress::ParticleStress) per frame
 
   // Throws std::invalid_argument naming the field and its allowed range; t_end must be a
   // whole number of frame intervals and, for the fixed-step integrator, frame_interval a
