@@ -121,6 +121,7 @@ void bind_dynamics(py::module_& m) {
              out["solve"] = t.solve;
              out["calls"] = t.calls;
              out["iterations"] = t.iterations;
+             out["indefinite"] = t.indefinite;
              return out;
            })
       .def("reset_timings", [](Simulation& s) { s.force_balance().reset_timings(); });

@@ -16,21 +16,18 @@
 #include <functional>
 
 #include "squirmers/assembly/traceless.hpp"
+#include "squirmers/resistance/scalars.hpp"
 
 namespace squirmers::assembly {
 
 using Mat6 = Eigen::Matrix<double, 6, 6>;
 using Mat56 = Eigen::Matrix<double, 5, 6>;
 
-// The 22 scalars at s = r/a in the order of resistance::Scalar
-// (cpp/squirmers/resistance/scalars.hpp).
-inline constexpr int kNumResistanceScalars = 22;
-using ResistanceScalars = std::array<double, kNumResistanceScalars>;
+// The 22 scalars at s = r/a (resistance/scalars.hpp), indexed by resistance::Scalar.
+inline constexpr int kNumResistanceScalars = resistance::kNumScalars;
+using ResistanceScalars = resistance::Scalars;
 using ResistanceFunctions = std::function<ResistanceScalars(double s)>;
-namespace rs {
-enum : int { XA11, XA12, YA11, YA12, YB11, YB12, XC11, XC12, YC11, YC12, XG11, XG12,
-             YG11, YG12, YH11, YH12, XM11, XM12, YM11, YM12, ZM11, ZM12 };
-}
+namespace rs = resistance;
 
 // R blocks of the pair: R(ii) += self_i, R(jj) += self_j, R(ij) = cross, R(ji) = crossᵀ.
 // The isolated-sphere parts (6πI, 8πI) are not in self_i/self_j: they are counted once per
