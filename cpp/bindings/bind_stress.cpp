@@ -5,6 +5,8 @@
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
+#include <string>
+
 #include "squirmers/stress/rheometer.hpp"
 
 namespace py = pybind11;
@@ -41,8 +43,20 @@ void bind_stress(py::module_& m) {
                                     kPieceNames[6]);
 
   py::class_<StressEvaluator>(s, "StressEvaluator")
-      .def(py::init([](const dynamics::Scene& scene) { return make_evaluator(scene); }),
-           py::arg("scene"))
+      .def(py::init([](const dynamics::Scene& scene, const std::string& factorisation) {
+             Factorisation how;
+             if (factorisation == "auto")
+               how = Factorisation::Auto;
+             else if (factorisation == "cholesky")
+               how = Factorisation::Cholesky;
+             else if (factorisation == "lu")
+               how = Factorisation::LU;
+             else
+               throw std::invalid_argument("factorisation must be 'auto', 'cholesky' or 'lu', got '" +
+                                           factorisation + "'");
+             return make_evaluator(scene, how);
+           }),
+           py::arg("scene"), py::arg("factorisation") = "auto")
       .def(
           "evaluate",
           [](const StressEvaluator& ev, box::ConstRefX3 x, box::ConstRefX3 e, double delta) {

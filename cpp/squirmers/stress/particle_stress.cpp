@@ -19,11 +19,13 @@ using core::Vec3;
 
 StressEvaluator::StressEvaluator(box::Domain domain, assembly::Terms terms,
                                  assembly::ResistanceFunctions resistance,
-                                 std::shared_ptr<const assembly::SquirmingModel> squirming)
+                                 std::shared_ptr<const assembly::SquirmingModel> squirming,
+                                 Factorisation factorisation)
     : domain_(std::move(domain)),
       terms_(terms),
       resistance_(std::move(resistance)),
-      squirming_(std::move(squirming)) {
+      squirming_(std::move(squirming)),
+      factorisation_(factorisation) {
   terms_.validate();
   if (!squirming_) throw std::invalid_argument("squirming model must not be null");
 }
@@ -38,23 +40,38 @@ RowMatX9 tensors(const RowMatX5& s) {
   return out;
 }
 
+// LU with partial pivoting and one step of iterative refinement, as the engine's
+// ForceBalance does when R is not positive definite.
+Eigen::MatrixXd solve_lu(const Eigen::MatrixXd& r, const Eigen::MatrixXd& b) {
+  const Eigen::PartialPivLU<Eigen::MatrixXd> lu(r);
+  Eigen::MatrixXd x = lu.solve(b);
+  x += lu.solve(b - r * x);
+  return x;
+}
+
 // U* solutions X (6N × 3) of R·X = B, one factorisation.
 Eigen::MatrixXd solve_columns(int n, const box::PairList& pairs,
                               const std::vector<assembly::ResistanceScalars>& f, bool dense,
-                              const Eigen::MatrixXd& b) {
-  if (dense) {
+                              Factorisation how, const Eigen::MatrixXd& b) {
+  const char* refused = "resistance matrix R is not positive definite (Cholesky; "
+                        "factorisation 'auto' or 'lu' solves it by LU)";
+  if (dense || how == Factorisation::LU) {
     Eigen::MatrixXd r;
     assembly::assemble_R_dense(n, pairs, f, r);
-    Eigen::LLT<Eigen::Ref<Eigen::MatrixXd>> llt(r);
-    if (llt.info() != Eigen::Success)
-      throw core::SimulationError("resistance matrix R is not positive definite (dense Cholesky)");
-    return llt.solve(b);
+    if (how != Factorisation::LU) {
+      const Eigen::LLT<Eigen::MatrixXd> llt(r);
+      if (llt.info() == Eigen::Success) return llt.solve(b);
+      if (how == Factorisation::Cholesky) throw core::SimulationError(refused);
+    }
+    return solve_lu(r, b);
   }
   const Eigen::SparseMatrix<double> r = assembly::assemble_R_sparse(n, pairs, f);
-  Eigen::SimplicialLLT<Eigen::SparseMatrix<double>, Eigen::Lower> llt(r);
-  if (llt.info() != Eigen::Success)
-    throw core::SimulationError("resistance matrix R is not positive definite (sparse Cholesky)");
-  return llt.solve(b);
+  const Eigen::SimplicialLLT<Eigen::SparseMatrix<double>, Eigen::Lower> llt(r);
+  if (llt.info() == Eigen::Success) return llt.solve(b);
+  if (how == Factorisation::Cholesky) throw core::SimulationError(refused);
+  Eigen::MatrixXd rd;  // not positive definite: dense LU of the full matrix
+  assembly::assemble_R_dense(n, pairs, f, rd);
+  return solve_lu(rd, b);
 }
 
 }  // namespace
@@ -98,7 +115,7 @@ ParticleStress StressEvaluator::evaluate(box::ConstRefX3 x, box::ConstRefX3 e,
 
   const bool dense = std::isinf(terms_.cutoff) || terms_.solver == assembly::SolverKind::Dense;
   const Eigen::MatrixXd u = b.isZero(0.0) ? Eigen::MatrixXd::Zero(6 * n, 3)
-                                          : solve_columns(n, pairs, f, dense, b);
+                                          : solve_columns(n, pairs, f, dense, factorisation_, b);
   if (!u.allFinite()) throw core::SimulationError("non-finite velocity from the solve");
   out.U.resize(n, 3);
   out.W.resize(n, 3);
