@@ -11,7 +11,7 @@ import numpy as np
 import pytest
 
 # N = 8 baseline squirmers (c = 0.1: L = 6.9 a), steps dt = 0.01, a frame every 0.02.
-TINY_SCENE = {"n": 8, "seed": 3, "dt": 0.01, "initial_min_gap": 0.6, "cutoff": 2.5}
+TINY_SCENE = {"n": 8, "seed": 3, "dt": 0.01}
 TINY_RUN = {"frame_interval": 0.02, "restart_every": 1,
             "record": ["position", "orientation", "image", "stress"]}
 

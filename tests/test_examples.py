@@ -20,10 +20,9 @@ def test_there_are_examples():
 @pytest.mark.parametrize("path", SCENES, ids=lambda p: p.name)
 def test_example_scene_runs(path, tmp_path):
     spec = scene_file.load(path)
-    # The same physics on 8 squirmers for two frames (a cutoff below L/2 = 3.5 of N = 8).
+    # The same physics on 8 squirmers for two frames.
     small = scene_file.RunSpec(
-        Scene(**{**spec.scene.__dict__, "n": 8, "dt": 0.01, "cutoff": 2.5,
-                 "initial_min_gap": 0.6}),
+        Scene(**{**spec.scene.__dict__, "n": 8, "dt": 0.01}),
         scene_file.RunSettings(t_end=0.04, average_from=0.0, frame_interval=0.02,
                                record=spec.run.record))
     assert driver.run(small, tmp_path / "run.h5") == 3

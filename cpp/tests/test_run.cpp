@@ -16,8 +16,6 @@ dynamics::Scene tiny(dynamics::IntegratorType integrator) {
   s.beta = 5.0;
   s.J_sh = 1e-2;
   s.seed = 3;
-  s.initial_min_gap = 0.6;
-  s.cutoff = 2.5;
   s.integrator = integrator;
   s.dt = 0.01;
   s.tol = 1e-6;
@@ -51,6 +49,9 @@ TEST_P(RestartTest, ContinuingFromACheckpointRepeatsTheRunBitForBit) {
   std::vector<run::Frame> ref;
   while (!whole.done()) ref.push_back(whole.next_frame());
   ASSERT_EQ(ref.size(), 9u);
+  // Every-pair R is indefinite for such configurations (benchmarks/results/r_definiteness.txt),
+  // so the LU fallback and its streak (saved in the checkpoint) are exercised here.
+  EXPECT_GT(whole.simulation().force_balance().timings().indefinite, 0);
   // Stop after frame 2: during the AB4 start (RK4 steps) for dt = 0.01, frame 2 at step 10 is
   // past it; also stop at frame 0 (history empty) to cover the empty memory.
   for (long stop : {0L, 2L, 5L}) {

@@ -78,6 +78,10 @@ class ForceBalance {
   const box::PairList& pairs() const { return pairs_; }
   double min_gap() const { return min_gap_; }
   const Timings& timings() const { return timings_; }
+  // The factorisation choice carried from solve to solve (solves since the last Cholesky
+  // failure, −1 if none), saved and restored for exact restarts (dynamics::Checkpoint).
+  long lu_streak() const { return lu_streak_; }
+  void set_lu_streak(long s) { lu_streak_ = s; }
   void reset_timings() { timings_ = Timings{}; }
 
   const box::Domain& domain() const { return domain_; }

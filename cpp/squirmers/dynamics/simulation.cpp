@@ -149,7 +149,7 @@ Trajectory Simulation::advance(double t_end, long record_every) {
 }
 
 Checkpoint Simulation::checkpoint() const {
-  return {state(), integrator_->memory(), min_gap_seen_};
+  return {state(), integrator_->memory(), min_gap_seen_, balance_.lu_streak()};
 }
 
 void Simulation::restore(const Checkpoint& c) {
@@ -167,6 +167,7 @@ void Simulation::restore(const Checkpoint& c) {
   t_ = c.state.t;
   step_ = c.state.step;
   min_gap_seen_ = c.min_gap_seen;
+  balance_.set_lu_streak(c.lu_streak);
 }
 
 }  // namespace squirmers::dynamics

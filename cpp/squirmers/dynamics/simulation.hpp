@@ -40,6 +40,7 @@ struct Checkpoint {
   State state;
   IntegratorMemory integrator;
   double min_gap_seen = 0.0;
+  long lu_streak = -1;  // assembly::ForceBalance::lu_streak(): Cholesky or LU next
 };
 
 class Simulation {

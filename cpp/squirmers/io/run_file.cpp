@@ -163,6 +163,7 @@ std::optional<Restart> RunFile::restart() const {
   c.state.t = read_attr_double(g, "t");
   c.state.step = static_cast<long>(read_attr_int(g, "step"));
   c.min_gap_seen = read_attr_double(g, "min_gap_seen");
+  c.lu_streak = static_cast<long>(read_attr_int(g, "lu_streak"));
   out.frame = static_cast<long>(read_attr_int(g, "frame"));
   Handle sc = open_dataset(file_, slot + "/scalars");
   c.integrator.scalars = read_doubles(sc);
@@ -255,6 +256,7 @@ void RunFile::write_restart(const dynamics::Checkpoint& c, long frame) {
   write_attr_double(g, "t", c.state.t);
   write_attr_int(g, "step", c.state.step);
   write_attr_double(g, "min_gap_seen", c.min_gap_seen);
+  write_attr_int(g, "lu_streak", c.lu_streak);
   write_attr_int(g, "n_vectors", static_cast<std::int64_t>(c.integrator.vectors.size()));
   write_attr_int(g, "frame", frame);
   if (H5Fflush(file_, H5F_SCOPE_GLOBAL) < 0) throw std::runtime_error(path_ + ": flush failed");
