@@ -16,11 +16,6 @@ import numpy as np
 
 from .runfile import RunFile
 
-#: Summary columns, in order.
-COLUMNS = ("frames", "t_last", "window_frames", "min_gap_mean", "min_gap_min",
-           "polar_order_mean", "polar_order_std")
-
-
 def rheology_record(f: RunFile):
     """The run file's stress observables as a squirmers.stress.RheologyRecord (for
     squirmers.analysis), or None when the run did not record the stress."""
@@ -137,4 +132,4 @@ def plot(path: str | Path, outdir: str | Path) -> list[Path]:
     return out
 
 
-__all__ = ["COLUMNS", "describe", "plot", "summarize"]
+__all__ = ["describe", "plot", "summarize"]
