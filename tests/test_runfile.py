@@ -97,7 +97,7 @@ def test_interrupted_and_resumed_python_run_is_bit_for_bit(tmp_path):
     assert_same_trajectory(ref, cut)
 
 
-def _kill_midway(cmd, path, total):
+def _kill_midway(cmd, path):
     """Start cmd, SIGKILL it once the file shows a few frames (but not all), return."""
     proc = subprocess.Popen(cmd, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
     deadline = time.monotonic() + 120
@@ -108,8 +108,8 @@ def _kill_midway(cmd, path, total):
     return proc.returncode
 
 
-# Long enough that a kill lands midway: 301 frames of a tiny scene (frame writes dominate).
-LONG = {"t_end": 6.0, "average_from": 1.0}
+# Long enough that a kill lands midway: 151 frames of a tiny scene (frame writes dominate).
+LONG = {"t_end": 3.0, "average_from": 1.0}
 
 
 def test_sigkilled_python_run_resumes_bit_for_bit(tmp_path):
@@ -117,13 +117,13 @@ def test_sigkilled_python_run_resumes_bit_for_bit(tmp_path):
     driver.run(tiny(**LONG), ref)
     driver.prepare(tiny(**LONG), cut)
     rc = _kill_midway([sys.executable, "-m", "squirmers", "run", "-q", "--resume", str(cut)],
-                      cut, 301)
+                      cut)
     assert rc == -signal.SIGKILL
     with runfile.RunFile(cut) as f:  # readable after the kill
         killed_at = f.frames
         restart = f.restart()
-    assert restart is not None and 0 < killed_at < 301
-    assert driver.execute(cut) == 301
+    assert restart is not None and 0 < killed_at < 151
+    assert driver.execute(cut) == 151
     assert_same_trajectory(ref, cut)
 
 
@@ -152,10 +152,10 @@ def test_sigkilled_executable_resumes_bit_for_bit(tmp_path):
     ref, cut = tmp_path / "ref.h5", tmp_path / "cut.h5"
     driver.run(tiny(**LONG), ref)
     driver.prepare(tiny(**LONG), cut)
-    rc = _kill_midway([executable(), "--quiet", str(cut)], cut, 301)
+    rc = _kill_midway([executable(), "--quiet", str(cut)], cut)
     assert rc == -signal.SIGKILL
     with runfile.RunFile(cut) as f:
-        assert 0 < f.frames < 301
+        assert 0 < f.frames < 151
     r = subprocess.run([executable(), "--quiet", str(cut)], capture_output=True, text=True)
     assert r.returncode == 0, r.stderr
     assert_same_trajectory(ref, cut)

@@ -284,6 +284,13 @@ class RunFile:
                 self._f[p][d].resize(frames, axis=0)
         self._f.flush()
 
+    def _datasets(self) -> list[tuple[str, h5py.Dataset, h5py.Dataset, h5py.Dataset]]:
+        """(element, value, step, time) of every element present, opened once."""
+        if getattr(self, "_open", None) is None:
+            self._open = [(p, self._f[p]["value"], self._f[p]["step"], self._f[p]["time"])
+                          for p in self.elements()]
+        return self._open
+
     def append(self, frame: dict) -> None:
         """Append one frame (a dict from ``_core.run.Runner.next_frame``) and flush."""
         values = {
@@ -298,10 +305,8 @@ class RunFile:
         for name in _STRESS:
             if name in frame:
                 values[f"observables/{name}"] = frame[name]
-        for p in self.elements():
-            g = self._f[p]
-            for d, v in (("value", values[p]), ("step", frame["step"]), ("time", frame["t"])):
-                ds = g[d]
+        for p, *datasets in self._datasets():
+            for ds, v in zip(datasets, (values[p], frame["step"], frame["t"])):
                 m = ds.shape[0]
                 ds.resize(m + 1, axis=0)
                 ds[m] = v
