@@ -15,6 +15,7 @@ from __future__ import annotations
 
 import argparse
 import json
+import math
 
 import pathlib
 import platform
@@ -38,10 +39,38 @@ def machine() -> str:
     return f"{platform.machine()}, {model}"
 
 
-def run_one(scene: squirmers.Scene, t_end: float, sample_every: int, state_every: int):
+def run_one(scene: squirmers.Scene, t_end: float, sample_every: int, state_every: int,
+            chunk: float = 5.0):
+    """The run in chunks of ``chunk`` time units, so that a failed step keeps the samples
+    before it. Returns (record, wall seconds, failure message or '')."""
     t0 = time.time()
-    rec = Rheometer(scene).run(t_end, sample_every, state_every)
-    return rec, time.time() - t0
+    rh = Rheometer(scene)
+    parts, failure = [], ""
+    t = 0.0
+    while t < t_end - 1e-9:
+        t = min(t + chunk, t_end)
+        try:
+            rec = rh.run(t, sample_every, state_every)
+        except RuntimeError as ex:
+            failure = str(ex)
+            break
+        parts.append(rec if not parts else _drop_first(rec))
+        print(f"t = {t:g}: wall {time.time() - t0:.0f} s", flush=True)
+    return _concat(parts), time.time() - t0, failure
+
+
+def _drop_first(rec: RheologyRecord) -> RheologyRecord:
+    keep = rec.state_t > rec.t[0] + 1e-12
+    return RheologyRecord(rec.scene, rec.t[1:], rec.pieces[1:], rec.U[1:], rec.W[1:],
+                          rec.min_gap[1:], rec.state_t[keep], rec.positions[keep],
+                          rec.orientations[keep])
+
+
+def _concat(parts: list[RheologyRecord]) -> RheologyRecord:
+    cat = {k: np.concatenate([getattr(p, k) for p in parts])
+           for k in ("t", "pieces", "U", "W", "min_gap", "state_t", "positions",
+                     "orientations")}
+    return RheologyRecord(parts[0].scene, **cat)
 
 
 def main() -> None:
@@ -55,6 +84,8 @@ def main() -> None:
     ap.add_argument("--sample-every", type=int, default=10)
     ap.add_argument("--state-every", type=int, default=10)
     ap.add_argument("--out", required=True)
+    ap.add_argument("--reuse", action="store_true",
+                    help="load a seed's .npz from an earlier run of the same command if present")
     args = ap.parse_args()
 
     base = json.loads(pathlib.Path(args.scene).read_text())
@@ -64,7 +95,9 @@ def main() -> None:
         base["cutoff"] = args.cutoff
     out = pathlib.Path(args.out)
     out.parent.mkdir(parents=True, exist_ok=True)
-    lines = [f"# {' '.join(['python benchmarks/shear_runs.py', args.scene] + [f'--seeds {s}' for s in args.seeds])}",
+    cmd = ["python benchmarks/shear_runs.py", args.scene, "--seeds",
+           *map(str, args.seeds), "--t-end", str(args.t_end), "--out", args.out]
+    lines = [f"# {' '.join(cmd)}",
              f"# machine: {machine()}; scene: {json.dumps(base)}",
              f"# t = 0...{args.t_end}, averages over t >= {args.t_from}, sample every "
              f"{args.sample_every} steps, errors: block averages (8 blocks) per seed, "
@@ -75,13 +108,21 @@ def main() -> None:
     tables, recs = [], []
     for seed in args.seeds:
         scene = squirmers.Scene.from_dict({**base, "seed": seed})
-        rec, wall = run_one(scene, args.t_end, args.sample_every, args.state_every)
-        rec.save(out.with_suffix(f".seed{seed}.npz"))
+        saved = out.with_suffix(f".seed{seed}.npz")
+        if args.reuse and saved.exists():
+            rec, wall, failure = RheologyRecord.load(saved), math.nan, ""
+        else:
+            rec, wall, failure = run_one(scene, args.t_end, args.sample_every,
+                                         args.state_every)
+        if failure:
+            lines.append(f"\n## seed {seed}: STOPPED at t = {rec.t[-1]:.3f}: {failure}")
+        rec.save(saved)
         tab = analysis.summarize(rec, args.t_from)
         tables.append(tab)
         recs.append(rec)
-        lines.append(f"\n## seed {seed}: wall {wall:.1f} s ({wall / args.t_end:.3f} s per unit "
-                     f"time), min gap over run {np.min(rec.min_gap):.3g}")
+        cost = ("samples reused from an earlier run" if math.isnan(wall) else
+                f"wall {wall:.1f} s ({wall / args.t_end:.3f} s per unit time)")
+        lines.append(f"\n## seed {seed}: {cost}, min gap over run {np.min(rec.min_gap):.3g}")
         lines.append(analysis.format_table(tab))
         out.write_text("\n".join(lines) + "\n")
     keys = list(tables[0])
@@ -99,7 +140,8 @@ def main() -> None:
     side = squirmers.Scene.from_dict(base).side
     vol = analysis.minimum_image_shell_volume(edges[:-1] + 2, edges[1:] + 2, side)
     p = counts / (k_states * 0.5 * n * (n - 1) * vol / side**3)
-    lines.append("\n## p(r) against the surface gap (all seeds, t >= t_from)\n# gap_lo gap_hi p count")
+    lines.append("\n## p(r) against the surface gap (all seeds, t >= t_from)\n"
+                 "# gap_lo gap_hi p count")
     for a, b, pv, cv in zip(edges[:-1], edges[1:], p, counts):
         lines.append(f"{a:.3e} {b:.3e} {pv:.4g} {int(cv)}")
     for axis in range(3):

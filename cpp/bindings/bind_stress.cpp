@@ -52,8 +52,9 @@ void bind_stress(py::module_& m) {
              else if (factorisation == "lu")
                how = Factorisation::LU;
              else
-               throw std::invalid_argument("factorisation must be 'auto', 'cholesky' or 'lu', got '" +
-                                           factorisation + "'");
+               throw std::invalid_argument(
+                   "factorisation must be 'auto', 'cholesky' or 'lu', got '" + factorisation +
+                   "'");
              return make_evaluator(scene, how);
            }),
            py::arg("scene"), py::arg("factorisation") = "auto")
@@ -68,7 +69,8 @@ void bind_stress(py::module_& m) {
             return to_dict(p);
           },
           py::arg("positions").noconvert(), py::arg("orientations").noconvert(),
-          py::arg("delta"));
+          py::arg("delta"))
+      .def_property_readonly("domain", &StressEvaluator::domain);
 
   py::class_<Rheometer>(s, "Rheometer")
       .def(py::init<dynamics::Scene>(), py::arg("scene"))
