@@ -148,6 +148,25 @@ def test_executable_and_python_driver_agree_bit_for_bit(tmp_path):
 
 
 @needs_exe
+def test_executable_agrees_for_an_unbounded_adaptive_run(tmp_path):
+    # The other branches of both writers: no box edges (boundary "none"), Dormand-Prince
+    # memory (next step, k1) in the restart slots, a resume in the middle.
+    spec = tiny(domain="unbounded", integrator="dopri5", tol=1e-6, n=4)
+    py, cpp = tmp_path / "py.h5", tmp_path / "cpp.h5"
+    driver.run(spec, py)
+    driver.prepare(spec, cpp)
+    driver.execute(cpp, stop_after=4)
+    r = subprocess.run([executable(), "--quiet", str(cpp)], capture_output=True, text=True)
+    assert r.returncode == 0, r.stderr
+    assert_same_trajectory(py, cpp)
+    with h5py.File(py, "r") as f:
+        assert list(f["particles/all/box"].attrs["boundary"]) == ["none"] * 3
+        assert "edges" not in f["particles/all/box"]
+        slot = f[f"restart/slot{int(f['restart'].attrs['current'])}"]
+        assert slot.attrs["n_vectors"] == 1  # k1 (first same as last)
+
+
+@needs_exe
 def test_sigkilled_executable_resumes_bit_for_bit(tmp_path):
     ref, cut = tmp_path / "ref.h5", tmp_path / "cut.h5"
     driver.run(tiny(**LONG), ref)
