@@ -13,6 +13,7 @@ void bind_box(py::module_& m);
 void bind_dynamics(py::module_& m);
 void bind_run(py::module_& m);
 void bind_stress(py::module_& m);
+void bind_pairdb(py::module_& m);
 
 PYBIND11_MODULE(_core, m) {
   m.doc() = "squirmers C++ core (see ARCHITECTURE.md)";
@@ -24,4 +25,5 @@ PYBIND11_MODULE(_core, m) {
   bind_dynamics(m);
   bind_run(m);
   bind_stress(m);
+  bind_pairdb(m);
 }
