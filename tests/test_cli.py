@@ -53,10 +53,15 @@ def test_analyze_prints_the_summary_and_writes_figures(tiny_scene, tmp_path, cap
                        "run_min_gap.png", "run_polar_order.png"]
 
 
-def test_db_says_it_is_not_available_yet(capsys):
-    rc, _, err = run_cli(capsys, "db")
-    assert rc == 2
-    assert "not available yet: the pair database issue" in err
+def test_db_describes_the_shipped_database_and_says_the_engine_does_not_use_it(capsys):
+    from squirmers import pairdb
+
+    rc, out, err = run_cli(capsys, "db")
+    assert rc == 0
+    assert out.strip() == pairdb.load().describe().strip()
+    assert "the engine does not use the pair database yet" in err
+    rc, _, err = run_cli(capsys, "db", "describe", "/nonexistent/db.h5")
+    assert rc == 2 and "/nonexistent/db.h5" in err
 
 
 @pytest.mark.parametrize("scene, message", [

@@ -5,7 +5,7 @@
     squirmers run SCENE.toml -o RUN.h5 --prepare   write the run file only (for squirmers-run)
     squirmers analyze RUN.h5 [--figures DIR]       summary table (and figures)
     squirmers scan SCAN.toml -o DIR [--workers N | --dask ADDRESS]
-    squirmers db                            the squirmer pair database (a later issue)
+    squirmers db [describe [FILE] | build --out FILE ...]   the squirmer pair database
     squirmers selfcheck                     resistance functions against the reference
 
 Exit status: 0 success, 1 the simulation stopped (overlap, non-finite value), 2 bad input.
@@ -87,9 +87,16 @@ def _scan(args: argparse.Namespace) -> int:
 
 
 def _db(args: argparse.Namespace) -> int:
-    raise ValueError("db: not available yet: the pair database issue (squirming interactions "
-                     "between pairs) has not landed; runs use the solitary squirming model "
-                     "and record it in /parameters/database")
+    """Build or describe the squirmer pair database (squirmers.pairdb)."""
+    from . import pairdb
+
+    if not args.args:
+        args.args = ["describe"]
+    rc = pairdb.main(args.args)
+    print("note: the engine does not use the pair database yet (squirming interactions "
+          "between pairs); runs use the solitary squirming model and record "
+          "squirming_model = solitary in /parameters/database", file=sys.stderr)
+    return rc
 
 
 def _parser() -> argparse.ArgumentParser:
@@ -125,7 +132,9 @@ def _parser() -> argparse.ArgumentParser:
     p.add_argument("--no-plots", action="store_true", help="table only")
     p.set_defaults(func=_scan)
 
-    p = sub.add_parser("db", help="build and describe the squirmer pair database")
+    p = sub.add_parser("db", help="build or describe the squirmer pair database "
+                                  "(db describe [FILE], db build --out FILE ...)")
+    p.add_argument("args", nargs=argparse.REMAINDER, help="arguments of squirmers.pairdb")
     p.set_defaults(func=_db)
     return parser
 
