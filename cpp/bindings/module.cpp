@@ -7,10 +7,11 @@
 
 namespace py = pybind11;
 
-void bind_box(py::module_& m);
-void bind_dynamics(py::module_& m);
 void bind_bem(py::module_& m);
 void bind_resistance(py::module_& m);
+void bind_box(py::module_& m);
+void bind_dynamics(py::module_& m);
+void bind_run(py::module_& m);
 void bind_stress(py::module_& m);
 void bind_pairdb(py::module_& m);
 
@@ -18,10 +19,11 @@ PYBIND11_MODULE(_core, m) {
   m.doc() = "squirmers C++ core (see ARCHITECTURE.md)";
   py::register_exception<squirmers::core::SimulationError>(m, "SimulationError",
                                                            PyExc_RuntimeError);
-  bind_box(m);
-  bind_dynamics(m);
   bind_bem(m);
   bind_resistance(m);
+  bind_box(m);
+  bind_dynamics(m);
+  bind_run(m);
   bind_stress(m);
   bind_pairdb(m);
 }
