@@ -68,8 +68,7 @@ def test_db_describes_the_shipped_database_and_says_the_engine_does_not_use_it(c
     ("[scene]\nfoo = 1\n", "unknown scene keys: scene.foo (allowed: G_bh"),
     ("[scnee]\nn = 8\n", "unknown scene file tables: scnee (allowed: scene, run)"),
     ("[run]\nt_ned = 1.0\n", "unknown run keys: run.t_ned"),
-    # (core::concat prints 17 digits: [9.9999999999999998e-13, 0.59999999999999998])
-    ("[scene]\nc = 0.9\n", "scene.c must lie in [9.99"),
+    ("[scene]\nc = 0.9\n", "scene.c must lie in [1e-12, 0.6], got 0.9"),
     ("[scene]\nalpha2 = -1.0\n", "scene.alpha2 must be > 0"),
     ("[scene]\nSq = -1.0\n", "scene.Sq must be >= 0"),
     ("[run]\naverage_from = 200.0\n", "run.average_from must lie in [0, 100]"),

@@ -2,8 +2,10 @@
 // whose message names the parameter, the value and the allowed range.
 #pragma once
 
+#include <charconv>
 #include <cmath>
 #include <sstream>
+#include <type_traits>
 #include <stdexcept>
 #include <string>
 
@@ -16,11 +18,23 @@ class SimulationError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+// Writes one part of a message; a floating-point value in its shortest form that reads back
+// to the same double (1e-12, 0.6), so messages are exact and readable.
+template <class T>
+void write_part(std::ostringstream& os, const T& part) {
+  if constexpr (std::is_floating_point_v<T>) {
+    char buf[32];
+    const auto res = std::to_chars(buf, buf + sizeof buf, static_cast<double>(part));
+    os.write(buf, res.ptr - buf);
+  } else {
+    os << part;
+  }
+}
+
 template <class... Parts>
 std::string concat(const Parts&... parts) {
   std::ostringstream os;
-  os.precision(17);
-  (os << ... << parts);
+  (write_part(os, parts), ...);
   return os.str();
 }
 
