@@ -5,6 +5,7 @@
 
 #include "squirmers/core/errors.hpp"
 #include "squirmers/hydrodynamics/lubrication/lubrication_model.hpp"
+#include "squirmers/hydrodynamics/matrix_free/matrix_free_model.hpp"
 #include "squirmers/hydrodynamics/pairwise/pairwise_model.hpp"
 #include "squirmers/hydrodynamics/stokesian/stokesian_model.hpp"
 
@@ -20,6 +21,9 @@ void ModelSpec::validate(double max_cutoff) const {
   core::require_in("solver_tol", solver_tol, 1e-16, 1e-2);
   core::require_greater("r_lub", r_lub, 2.0);
   core::require_in("ewald_tol", ewald_tol, 1e-11, 1e-2);
+  if (kind != ModelKind::Stokesian && solver == SolverKind::MatrixFree)
+    throw std::invalid_argument(core::concat("solver 'matrix-free' applies to hydrodynamics 'stokesian' only, got '",
+                                             core::name(kind), "'"));
   if (kind == ModelKind::Pairwise) {
     if ((solver == SolverKind::Sparse || solver == SolverKind::Iterative) && std::isinf(cutoff))
       throw std::invalid_argument(core::concat("solver '", core::name(solver),
@@ -31,9 +35,12 @@ void ModelSpec::validate(double max_cutoff) const {
                                              core::name(kind), " uses r_lub); got cutoff = ", cutoff));
   if (r_lub > max_cutoff)
     throw std::invalid_argument(core::concat("r_lub must lie in (2, L/2 = ", max_cutoff, "], got ", r_lub));
-  if (kind == ModelKind::Stokesian && solver != SolverKind::Auto && solver != SolverKind::Dense)
+  if (kind == ModelKind::Stokesian && solver == SolverKind::MatrixFree && std::isinf(max_cutoff))
+    throw std::invalid_argument("solver 'matrix-free' needs a periodic domain (the unbounded fluid: 'dense')");
+  if (kind == ModelKind::Stokesian && solver != SolverKind::Auto && solver != SolverKind::Dense &&
+      solver != SolverKind::MatrixFree)
     throw std::invalid_argument(core::concat("hydrodynamics 'stokesian' needs solver 'auto' or 'dense', got '",
-                                             core::name(solver), "'"));
+                                             core::name(solver), "' ('matrix-free' too in a periodic domain)"));
 }
 
 void Model::list_pairs(box::ConstRefX3 x, box::ConstRefX3 e, const box::Lattice& lattice) {
@@ -58,7 +65,9 @@ std::unique_ptr<Model> make_model(const ModelSpec& spec, ResistanceFunctions exa
   switch (spec.kind) {
     case ModelKind::Pairwise: return std::make_unique<PairwiseModel>(spec, std::move(exact));
     case ModelKind::Lubrication: return std::make_unique<LubricationModel>(spec, std::move(exact));
-    case ModelKind::Stokesian: return std::make_unique<StokesianModel>(spec, std::move(exact));
+    case ModelKind::Stokesian:
+      if (spec.solver == SolverKind::MatrixFree) return std::make_unique<MatrixFreeModel>(spec, std::move(exact));
+      return std::make_unique<StokesianModel>(spec, std::move(exact));
   }
   throw std::invalid_argument("hydrodynamics must be pairwise, stokesian or lubrication");
 }

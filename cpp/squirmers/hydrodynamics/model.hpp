@@ -40,7 +40,9 @@ enum class ModelKind { Pairwise, Stokesian, Lubrication };
 // How R·U = B is solved. Auto: dense without a cutoff, sparse direct with one (pairwise),
 // sparse for lubrication, dense for stokesian. Iterative: conjugate gradients on the sparse R,
 // incomplete-Cholesky preconditioned, warm-started, to relative residual solver_tol.
-enum class SolverKind { Auto, Dense, Sparse, Iterative };
+// MatrixFree: stokesian in a periodic lattice without forming M∞, GMRES on the saddle-point
+// problem to relative residual solver_tol (matrix_free/matrix_free_model.hpp).
+enum class SolverKind { Auto, Dense, Sparse, Iterative, MatrixFree };
 
 }  // namespace squirmers::hydrodynamics
 
@@ -53,7 +55,7 @@ struct Names<hydrodynamics::ModelKind> {
 template <>
 struct Names<hydrodynamics::SolverKind> {
   static constexpr const char* key = "solver";
-  static constexpr std::array<std::pair<hydrodynamics::SolverKind, const char*>, 4> table{{{hydrodynamics::SolverKind::Auto, "auto"}, {hydrodynamics::SolverKind::Dense, "dense"}, {hydrodynamics::SolverKind::Sparse, "sparse"}, {hydrodynamics::SolverKind::Iterative, "iterative"}}};
+  static constexpr std::array<std::pair<hydrodynamics::SolverKind, const char*>, 5> table{{{hydrodynamics::SolverKind::Auto, "auto"}, {hydrodynamics::SolverKind::Dense, "dense"}, {hydrodynamics::SolverKind::Sparse, "sparse"}, {hydrodynamics::SolverKind::Iterative, "iterative"}, {hydrodynamics::SolverKind::MatrixFree, "matrix-free"}}};
 };
 }  // namespace squirmers::core
 
@@ -75,8 +77,8 @@ struct ModelSpec {
   double ewald_tol = kFastEwaldTolerance;
   FactorisationPolicy factorisation = FactorisationPolicy::Auto;
   // std::invalid_argument naming the field and its allowed range (for a domain with this
-  // lattice's max_cutoff, ∞ if unbounded).
-  void validate(double max_cutoff = std::numeric_limits<double>::infinity()) const;
+  // lattice's max_cutoff, ∞ if unbounded; NaN: domain not known, its checks skipped).
+  void validate(double max_cutoff = std::numeric_limits<double>::quiet_NaN()) const;
 };
 
 // Seconds spent and counts, accumulated over calls.

@@ -1,0 +1,106 @@
+// Fast Stokesian dynamics (Fiore & Swan 2019, J. Fluid Mech. 878, 544): the stokesian model's
+// grand resistance (stokesian/stokesian_model.hpp, near_pairs.hpp)
+//     R_grand = (M∞)⁻¹ + Σ_{r < r_lub} (R2B − R2B∞),
+// with M∞ never formed: applied in O(N log N) by EwaldOperator (ewald_operator.hpp: real-space
+// pair blocks within r_cut and spectral Ewald in wave space), and the near pairs' R2B − R2B∞
+// held as sparse blocks. Scene: hydrodynamics "stokesian", solver "matrix-free" (periodic
+// lattice only). The same physics as the dense StokesianModel to the solver and Ewald
+// tolerances (tested). Units a = μ = 1; docs/matrix_free.md.
+//
+// The mixed problem. The force balance R·U* = b with R = ((M∞)⁻¹)_uu + L (L the near pairs'
+// uu blocks, 6N × 6N) is solved without (M∞)⁻¹ through the far-field generalised force
+// λ = (M∞)⁻¹ (U*, 0) (11N: the force, torque and stresslet the far field needs for velocity U*
+// and no strain; P picks the 6 velocity components of each particle, Pᵀ embeds them):
+//     [ M∞/m0   −Pᵀ/m0 ] [ λ  ]   [ 0 ]
+//     [ P        L     ] [ U* ] = [ b ]        (17N unknowns: the saddle-point form of
+// Fiore & Swan 2019, with their strain and squirming terms moved to b through the other
+// interface methods, and the first row scaled by 1/m0, m0 = (M∞)_ii,UF ≈ 1/6π, which puts
+// both residual blocks in force units). Eliminating λ gives back (P (M∞)⁻¹ Pᵀ + L) U* = b.
+// GMRES with the right preconditioner (block lower triangular; Murphy, Golub & Wathen 2000
+// for the exact Schur complement)
+//     K = [ M̃/m0  0 ; P  Ŝ ],   Ŝ = L + P M̃⁻¹ Pᵀ,
+// M̃ the block diagonal of M∞ (the self block M_ii, 11 × 11, one for all particles): Ŝ is the
+// near-field resistance plus each sphere's own far-field resistance, sparse and positive
+// definite, factorised once per update (sparse Cholesky, AMD ordering; FSD precondition with
+// the incomplete Cholesky of the same near-field matrix). With M̃ = M∞ GMRES would stop after
+// two iterations; the lubrication singularities are all inside Ŝ, so the iteration count is
+// bounded as gaps close (tested at gaps of 1e-6).
+//
+// The other products with (M∞)⁻¹ (Φ:E, F_sq, R_SE:E, R_SU·U) are solves M∞ λ = v by
+// conjugate gradients (M∞ is symmetric positive definite, docs/dynamics.md) preconditioned by
+// M̃⁻¹; λ for (0, E) and for the squirming V are kept per update (add_strain_force and
+// strain_stresslet share one, the force balance and the stress the other), λ of a solved U*
+// is the saddle point's own. Every solve is warm-started from the previous update's
+// solution. Stopping: relative residual ≤ solver_tol (exact solves: ≤ min(solver_tol, 1e-10));
+// core::SimulationError, naming the solve, the iterations and the residual, when a solve
+// does not converge within kMatrixFreeMaxIterations applications of M∞.
+#pragma once
+
+#include <Eigen/SparseCholesky>
+#include <map>
+#include <optional>
+
+#include "squirmers/hydrodynamics/matrix_free/ewald_operator.hpp"
+#include "squirmers/hydrodynamics/matrix_free/krylov.hpp"
+#include "squirmers/hydrodynamics/model.hpp"
+#include "squirmers/hydrodynamics/near_pairs.hpp"
+
+namespace squirmers::hydrodynamics {
+
+inline constexpr int kMatrixFreeMaxIterations = 1000;
+inline constexpr int kMatrixFreeRestart = 60;    // GMRES restart length
+inline constexpr double kMatrixFreeExactTol = 1e-10;
+
+class MatrixFreeModel final : public Model {
+ public:
+  MatrixFreeModel(const ModelSpec& spec, ResistanceFunctions exact);
+
+  // Periodic lattices only (std::invalid_argument otherwise).
+  void update(box::ConstRefX3 x, box::ConstRefX3 e, const box::Lattice& lattice) override;
+  double pair_range() const override { return r_lub_; }
+  void add_strain_force(const Vec5& e, Eigen::Ref<Eigen::VectorXd> fl) const override;
+  void add_squirming(const forcing::SquirmingModel& squirming, double B1, double B2,
+                     Eigen::Ref<Eigen::VectorXd> fl, RowMatX5* stresslet) const override;
+  void solve(const Eigen::MatrixXd& b, Eigen::MatrixXd& u, bool exact = false) override;
+  void strain_stresslet(const Vec5& e, RowMatX5& s) const override;
+  void velocity_stresslets(const Eigen::MatrixXd& u, std::vector<RowMatX5>& s) const override;
+
+  // (M∞)⁻¹ v and R_grand·v (11N layout), by a far-field solve (tests, benchmarks).
+  Eigen::VectorXd far_inverse(const Eigen::VectorXd& v) const;
+  Eigen::VectorXd grand_times(const Eigen::VectorXd& v) const { return far_inverse(v) + near_times(v); }
+  const EwaldOperator& far_operator() const { return far_; }
+  // Iterations of the last saddle-point solve (its first column) and of the last M∞ solve.
+  int last_saddle_iterations() const { return last_saddle_; }
+  int last_far_iterations() const { return last_far_; }
+  // Bytes held by the far-field operator, the near blocks and the preconditioner's factor.
+  long memory() const;
+
+ private:
+  // λ = (M∞)⁻¹ v (11N) by preconditioned CG from the initial guess in x0 (updated).
+  Eigen::VectorXd far_solve(const Eigen::VectorXd& v, Eigen::VectorXd& x0, double tol, const char* what) const;
+  // Σ_near (R2B − R2B∞)·v (11N layout).
+  Eigen::VectorXd near_times(const Eigen::VectorXd& v) const;
+  // (M∞)⁻¹ (0, E) of this update (cached).
+  const Eigen::VectorXd& strain_response(const Vec5& e) const;
+  // M̃⁻¹ v block by block (11N).
+  Eigen::VectorXd self_inverse(const Eigen::VectorXd& v) const;
+
+  ResistanceFunctions exact_;
+  double r_lub_, tol_;
+  mutable EwaldOperator far_;
+  mutable NearPairs near_;  // far blocks added on demand (squirming with pairs)
+  Eigen::SparseMatrix<double> l_;                                   // L (6N × 6N)
+  Eigen::SimplicialLLT<Eigen::SparseMatrix<double>, Eigen::Lower> schur_;  // Ŝ
+  Eigen::LLT<Mat11> self_llt_;
+  double m0_ = 1.0;
+  // Caches of this update and warm starts from the last.
+  mutable std::optional<std::pair<Vec5, Eigen::VectorXd>> strain_;
+  mutable std::map<std::pair<double, double>, Eigen::VectorXd> squirm_;
+  mutable Eigen::VectorXd warm_strain_, warm_squirm_, warm_other_;
+  std::vector<Eigen::VectorXd> warm_saddle_;                        // per column: (λ, U*)
+  std::vector<std::pair<Eigen::VectorXd, Eigen::VectorXd>> solved_;  // (U*, λ) of this update
+  int last_saddle_ = 0;
+  mutable int last_far_ = 0;
+};
+
+}  // namespace squirmers::hydrodynamics
