@@ -222,7 +222,7 @@ TEST(MatrixFreeModel, IterationsBoundedAsGapsClose) {
   for (int g = 0; g < 2; ++g) {
     const double gap = g == 0 ? 1e-2 : 1e-6;
     double min_gap = 0.0;
-    const auto conf = touching_pairs(n, c, gap, 5, min_gap);  // 15 of the 32 moves kept
+    const auto conf = touching_pairs(n, c, gap, 5, min_gap);
     EXPECT_LT(min_gap, 1.01 * gap);
     EXPECT_GT(min_gap, 0.99 * gap);
     hydrodynamics::ModelSpec spec;

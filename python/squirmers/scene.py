@@ -25,7 +25,7 @@ from . import _core
 _DOMAINS = ("periodic", "unbounded")
 _INITIAL = ("random", "lattice", "explicit")
 _INTEGRATORS = ("ab4", "dopri5", "rosw")
-_SOLVERS = ("auto", "dense", "sparse", "iterative")
+_SOLVERS = ("auto", "dense", "sparse", "iterative", "matrix-free")
 _SQUIRMING = ("pairdb", "solitary")
 _HYDRODYNAMICS = ("pairwise", "stokesian", "lubrication")
 
@@ -58,8 +58,10 @@ class Scene:
     absolute error tolerance ``tol`` per step, first trial step ``dt``).
     ``cutoff``: hydrodynamic interaction cutoff, centre distance > 2 (``inf``: every
     minimum-image pair, as in the paper); ``solver``: ``auto`` (dense without a cutoff,
-    sparse direct with one), ``dense``, ``sparse`` or ``iterative`` (conjugate gradients
-    with incomplete Cholesky, to relative residual ``solver_tol``).
+    sparse direct with one), ``dense``, ``sparse``, ``iterative`` (conjugate gradients
+    with incomplete Cholesky, to relative residual ``solver_tol``) or ``matrix-free``
+    (``stokesian`` in the periodic box without forming M∞: GMRES to ``solver_tol``,
+    docs/matrix_free.md).
     ``hydrodynamics``: ``pairwise`` (the paper's pairwise-additive resistance),
     ``stokesian`` (Stokesian dynamics: inverted far-field mobility plus near-pair
     corrections; Ewald-summed far field in the periodic box) or ``lubrication`` (isolated spheres plus near-pair

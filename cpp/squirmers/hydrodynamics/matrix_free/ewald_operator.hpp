@@ -33,7 +33,7 @@
 namespace squirmers::hydrodynamics {
 
 // ξ = kMatrixFreeXiDensity · n^{1/3} (measured optimum, docs/matrix_free.md "Cost").
-inline constexpr double kMatrixFreeXiDensity = 1.4;
+inline constexpr double kMatrixFreeXiDensity = 1.1;
 
 // Gaussian gridding for a relative tolerance (measured, docs/matrix_free.md "Accuracy"): the
 // width s/h (h the mean grid spacing) and the truncation m_s (in s) for which the aliasing and

@@ -95,8 +95,8 @@ void MatrixFreeModel::update(box::ConstRefX3 x, box::ConstRefX3 e, const box::La
   if (schur_.info() != Eigen::Success)
     throw core::SimulationError("matrix-free stokesian: the near-field preconditioner L + P M̃⁻¹ Pᵀ is not positive definite");
   // Caches of the last update become warm starts.
-  if (strain_) warm_strain_ = strain_->second;
-  if (!squirm_.empty()) warm_squirm_ = squirm_.begin()->second;
+  if (strain_) warm_strain_ = strain_->lambda;
+  if (!squirm_.empty()) warm_squirm_ = squirm_.begin()->second.lambda;
   strain_.reset();
   squirm_.clear();
   solved_.clear();
@@ -142,19 +142,18 @@ VectorXd MatrixFreeModel::far_inverse(const VectorXd& v) const {
   return x0;
 }
 
-const VectorXd& MatrixFreeModel::strain_response(const Vec5& e) const {
-  if (!strain_ || strain_->first != e) {
-    VectorXd x0 = warm_strain_;
-    const VectorXd lambda =
-        far_solve(strain_vector(n_, e), x0, std::min(tol_, kMatrixFreeExactTol), "the far-field strain solve M∞ λ = (0, E)");
-    strain_.emplace(e, lambda);
+const VectorXd& MatrixFreeModel::strain_response(const Vec5& e, double tol) const {
+  if (!strain_ || strain_->e != e || strain_->tol > tol) {
+    VectorXd x0 = strain_ && strain_->e == e ? strain_->lambda : warm_strain_;
+    far_solve(strain_vector(n_, e), x0, tol, "the far-field strain solve M∞ λ = (0, E)");
+    strain_ = Cached{e, tol, x0};
   }
-  return strain_->second;
+  return strain_->lambda;
 }
 
 void MatrixFreeModel::add_strain_force(const Vec5& e, Eigen::Ref<VectorXd> fl) const {
   // Φ:E = ((M∞)⁻¹ (0, E))_u + Σ_near (R2B − R2B∞)_ue E.
-  const VectorXd g = strain_response(e) + near_times(strain_vector(n_, e));
+  const VectorXd g = strain_response(e, tol_) + near_times(strain_vector(n_, e));
   fl += velocity_part(g);
 }
 
@@ -165,16 +164,17 @@ void MatrixFreeModel::add_squirming(const forcing::SquirmingModel& squirming, do
   add_near_blocks(near_, squirming.uses_pairs(), true);
   hydrodynamics::add_squirming(nullptr, near_, squirming, e_, B1, B2, fl, stresslet);
   const VectorXd v = squirming_velocity(e_, B1, B2);
+  // The force balance's right-hand side at solver_tol, the stress's (stresslet wanted) exact.
+  const double tol = stresslet ? std::min(tol_, kMatrixFreeExactTol) : tol_;
   auto it = squirm_.find({B1, B2});
-  if (it == squirm_.end()) {
-    VectorXd x0 = warm_squirm_;
-    it = squirm_.emplace(std::make_pair(B1, B2),
-                         far_solve(v, x0, std::min(tol_, kMatrixFreeExactTol), "the far-field squirming solve M∞ λ = V"))
-             .first;
+  if (it == squirm_.end() || it->second.tol > tol) {
+    VectorXd x0 = it != squirm_.end() ? it->second.lambda : warm_squirm_;
+    far_solve(v, x0, tol, "the far-field squirming solve M∞ λ = V");
+    it = squirm_.insert_or_assign({B1, B2}, Cached{Vec5::Zero(), tol, x0}).first;
   }
   const Mat11 iso = far_mobility_self().inverse();
   for (int k = 0; k < n_; ++k) {
-    const Eigen::Matrix<double, K, 1> g = it->second.segment<K>(K * k) - iso * v.segment<K>(K * k);
+    const Eigen::Matrix<double, K, 1> g = it->second.lambda.segment<K>(K * k) - iso * v.segment<K>(K * k);
     fl.segment<6>(6 * k) += g.head<6>();
     if (stresslet) stresslet->row(k) += g.tail<5>().transpose();
   }
@@ -220,7 +220,7 @@ void MatrixFreeModel::solve(const MatrixXd& b, MatrixXd& u, bool exact) {
 
 void MatrixFreeModel::strain_stresslet(const Vec5& e, RowMatX5& s) const {
   // R_grand·(0, E): its strain rows are R_SE:E.
-  const VectorXd g = strain_response(e) + near_times(strain_vector(n_, e));
+  const VectorXd g = strain_response(e, std::min(tol_, kMatrixFreeExactTol)) + near_times(strain_vector(n_, e));
   s.resize(n_, 5);
   for (int k = 0; k < n_; ++k) s.row(k) = g.segment<5>(K * k + 6).transpose();
 }

@@ -31,7 +31,9 @@
 // M̃⁻¹; λ for (0, E) and for the squirming V are kept per update (add_strain_force and
 // strain_stresslet share one, the force balance and the stress the other), λ of a solved U*
 // is the saddle point's own. Every solve is warm-started from the previous update's
-// solution. Stopping: relative residual ≤ solver_tol (exact solves: ≤ min(solver_tol, 1e-10));
+// solution. Stopping: relative residual ≤ solver_tol for the force balance; the stress
+// (solve with exact, strain_stresslet, add_squirming with a stresslet, velocity_stresslets)
+// takes min(solver_tol, 1e-10), re-solving a cached λ from where it stopped;
 // core::SimulationError, naming the solve, the iterations and the residual, when a solve
 // does not converge within kMatrixFreeMaxIterations applications of M∞.
 #pragma once
@@ -80,8 +82,8 @@ class MatrixFreeModel final : public Model {
   Eigen::VectorXd far_solve(const Eigen::VectorXd& v, Eigen::VectorXd& x0, double tol, const char* what) const;
   // Σ_near (R2B − R2B∞)·v (11N layout).
   Eigen::VectorXd near_times(const Eigen::VectorXd& v) const;
-  // (M∞)⁻¹ (0, E) of this update (cached).
-  const Eigen::VectorXd& strain_response(const Vec5& e) const;
+  // (M∞)⁻¹ (0, E) of this update to relative residual tol (cached).
+  const Eigen::VectorXd& strain_response(const Vec5& e, double tol) const;
   // M̃⁻¹ v block by block (11N).
   Eigen::VectorXd self_inverse(const Eigen::VectorXd& v) const;
 
@@ -94,8 +96,13 @@ class MatrixFreeModel final : public Model {
   Eigen::LLT<Mat11> self_llt_;
   double m0_ = 1.0;
   // Caches of this update and warm starts from the last.
-  mutable std::optional<std::pair<Vec5, Eigen::VectorXd>> strain_;
-  mutable std::map<std::pair<double, double>, Eigen::VectorXd> squirm_;
+  struct Cached {
+    Vec5 e;                  // the strain (strain response)
+    double tol;              // the residual it was solved to
+    Eigen::VectorXd lambda;  // (M∞)⁻¹ v
+  };
+  mutable std::optional<Cached> strain_;
+  mutable std::map<std::pair<double, double>, Cached> squirm_;  // by (B1, B2)
   mutable Eigen::VectorXd warm_strain_, warm_squirm_, warm_other_;
   std::vector<Eigen::VectorXd> warm_saddle_;                        // per column: (λ, U*)
   std::vector<std::pair<Eigen::VectorXd, Eigen::VectorXd>> solved_;  // (U*, λ) of this update
