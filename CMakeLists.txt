@@ -28,6 +28,22 @@ add_library(squirmers_core STATIC ${SQUIRMERS_CORE_SOURCES})
 target_include_directories(squirmers_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/cpp)
 target_link_libraries(squirmers_core PUBLIC Eigen3::Eigen)
 target_compile_options(squirmers_core PRIVATE -Wall -Wextra)
+# FFTW, optional: the FFTs of the matrix-free far field (hydrodynamics/matrix_free/
+# real_fft_3d.hpp) where it is installed (Debian's libfftw3-dev), Eigen's FFT module otherwise.
+option(SQUIRMERS_FFTW "Use FFTW for the matrix-free far field where it is found" ON)
+if(SQUIRMERS_FFTW)
+  find_path(SQUIRMERS_FFTW_INCLUDE fftw3.h)
+  find_library(SQUIRMERS_FFTW_LIBRARY fftw3)
+endif()
+if(SQUIRMERS_FFTW AND SQUIRMERS_FFTW_INCLUDE AND SQUIRMERS_FFTW_LIBRARY)
+  # Only real_fft_3d.cpp sees FFTW (its header does not).
+  set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/cpp/squirmers/hydrodynamics/matrix_free/real_fft_3d.cpp
+                              PROPERTIES COMPILE_DEFINITIONS SQUIRMERS_FFTW INCLUDE_DIRECTORIES ${SQUIRMERS_FFTW_INCLUDE})
+  target_link_libraries(squirmers_core PUBLIC ${SQUIRMERS_FFTW_LIBRARY})
+  message(STATUS "squirmers: FFTW ${SQUIRMERS_FFTW_LIBRARY} (matrix-free far field)")
+else()
+  message(STATUS "squirmers: matrix-free far field on Eigen's FFT (kissfft); FFTW not used")
+endif()
 find_package(Threads REQUIRED)
 target_link_libraries(squirmers_core PUBLIC Threads::Threads)
 find_package(OpenMP)  # BEM assembly and Eigen's LU use both cores when available

@@ -94,9 +94,9 @@ int main(int argc, char** argv) {
     const auto& m = dynamic_cast<const hydrodynamics::MatrixFreeModel&>(fb.model());
     const auto& op = m.far_operator();
     const auto& g = op.wave().grid();
-    std::printf(" (M∞ applications %ld: real %.3f wave %.3f s); xi %.3f r_cut %.2f pairs/particle %.1f grid %dx%dx%d "
+    std::printf(" (M∞ applications %ld: real %.3f wave %.3f s, FFT %s); xi %.3f r_cut %.2f pairs/particle %.1f grid %dx%dx%d "
                 "support %d; model memory %.1f MiB",
-                op.seconds().applies, op.seconds().real, op.seconds().wave, op.xi(), op.real_cutoff(),
+                op.seconds().applies, op.seconds().real, op.seconds().wave, hydrodynamics::RealFft3d::backend(), op.xi(), op.real_cutoff(),
                 static_cast<double>(op.real_pairs()) / n, g.n[0], g.n[1], g.n[2], g.support[0], m.memory() / 1048576.0);
   }
   std::printf("\n");

@@ -76,6 +76,40 @@ dynamics::Configuration touching_pairs(int n, double c, double gap, std::uint64_
 
 }  // namespace
 
+TEST(MatrixFreeFarField, FourierTransformIsTheDft) {
+  // Two interleaved real fields on a 4 × 6 × 10 grid against the direct sum
+  // Σ_g f e^{−2πi m·g/n} (rounding of 240 terms of size ≤ 1: 1e-13), and the inverse
+  // back to the fields (1e-14). Control: the transform of the other field differs.
+  const int n[3] = {4, 6, 10}, fields = 2;
+  hydrodynamics::RealFft3d fft(n[0], n[1], n[2], fields);
+  std::mt19937_64 rng(3);
+  std::uniform_real_distribution<double> uni(-1, 1);
+  std::vector<double> f(fields * fft.points()), back(f.size());
+  for (double& v : f) v = uni(rng);
+  std::vector<std::complex<double>> s(fields * fft.modes());
+  fft.forward(f.data(), s.data());
+  double err = 0.0, other = 0.0;
+  for (int c = 0; c < fields; ++c)
+    for (int m0 = 0; m0 < n[0]; ++m0)
+      for (int m1 = 0; m1 < n[1]; ++m1)
+        for (int m2 = 0; m2 < fft.half(); ++m2) {
+          std::complex<double> sum = 0.0;
+          for (int g0 = 0; g0 < n[0]; ++g0)
+            for (int g1 = 0; g1 < n[1]; ++g1)
+              for (int g2 = 0; g2 < n[2]; ++g2) {
+                const double ph = -2 * M_PI * (double(m0 * g0) / n[0] + double(m1 * g1) / n[1] + double(m2 * g2) / n[2]);
+                sum += f[fields * ((g0 * n[1] + g1) * n[2] + g2) + c] * std::polar(1.0, ph);
+              }
+          const long q = (m0 * n[1] + m1) * fft.half() + m2;
+          err = std::max(err, std::abs(s[c * fft.modes() + q] - sum));
+          other = std::max(other, std::abs(s[(1 - c) * fft.modes() + q] - sum));
+        }
+  EXPECT_LT(err, 1e-13);
+  EXPECT_GT(other, 1e-2);
+  fft.inverse(s.data(), back.data());
+  for (size_t i = 0; i < f.size(); ++i) EXPECT_NEAR(back[i], f[i], 1e-14);
+}
+
 TEST(MatrixFreeFarField, ActionMeetsEwaldTolerance) {
   // M∞ e_c against the dense reference for random configurations at c = 0.05 and 0.3 in a
   // sheared cell (δ = 0.3L), at three tolerances: the relative error (max|ΔM| / max|M|, the

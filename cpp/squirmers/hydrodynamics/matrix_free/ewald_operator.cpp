@@ -54,6 +54,7 @@ void EwaldOperator::update(box::ConstRefX3 x, const box::Lattice& lattice) {
   // hundred) every pair takes FastEwald's sum over its images.
   pairs_.clear();
   blocks_.clear();
+  distance_.clear();
   if (cut_.r_cut <= lattice.max_cutoff()) {
     const box::PairList pairs = box::find_pairs(lattice, x, cut_.r_cut);
     pairs_.reserve(pairs.size());
@@ -67,12 +68,14 @@ void EwaldOperator::update(box::ConstRefX3 x, const box::Lattice& lattice) {
       PairTerms t{};
       add_real_images(image, t.data());
       pairs_.emplace_back(p.i, p.j);
+      distance_.push_back(p.r);
       blocks_.push_back(block_from_terms(t.data()));
     }
   } else {
     for (int i = 0; i < n_; ++i)
       for (int j = i + 1; j < n_; ++j) {
         pairs_.emplace_back(i, j);
+        distance_.push_back(lattice.minimum_image((x.row(j) - x.row(i)).transpose()).norm());
         blocks_.push_back(real_only.pair((x.row(i) - x.row(j)).transpose()));
       }
   }
@@ -102,6 +105,20 @@ void EwaldOperator::apply(const VectorXd& v, VectorXd& y) {
   wave_->apply(v, y);
   seconds_.wave += seconds_since(t0);
   ++seconds_.applies;
+}
+
+Eigen::SparseMatrix<double> EwaldOperator::near_part(double r_max) const {
+  std::vector<Eigen::Triplet<double>> t;
+  const auto add = [&t](int r0, int c0, const Mat11& b, bool lower_only) {
+    for (int c = 0; c < kGrand; ++c)
+      for (int r = lower_only ? c : 0; r < kGrand; ++r) t.emplace_back(r0 + r, c0 + c, b(r, c));
+  };
+  for (int i = 0; i < n_; ++i) add(kGrand * i, kGrand * i, self_, true);
+  for (size_t q = 0; q < pairs_.size(); ++q)
+    if (distance_[q] < r_max) add(kGrand * pairs_[q].second, kGrand * pairs_[q].first, blocks_[q].transpose(), false);
+  Eigen::SparseMatrix<double> m(kGrand * n_, kGrand * n_);
+  m.setFromTriplets(t.begin(), t.end());
+  return m;
 }
 
 long EwaldOperator::memory() const {

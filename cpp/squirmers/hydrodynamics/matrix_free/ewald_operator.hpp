@@ -21,6 +21,7 @@
 // (support and shape from kMatrixFree* below, measured in docs/matrix_free.md).
 #pragma once
 
+#include <Eigen/SparseCore>
 #include <memory>
 #include <optional>
 #include <vector>
@@ -60,6 +61,9 @@ class EwaldOperator {
   double real_cutoff() const { return cut_.r_cut; }
   double reciprocal_cutoff() const { return cut_.k_cut; }
   long real_pairs() const { return static_cast<long>(pairs_.size()); }
+  // The self blocks and the real-space blocks of the pairs closer than r_max (minimum
+  // image), as the lower triangle of a sparse 11N × 11N matrix: the near part of M∞.
+  Eigen::SparseMatrix<double> near_part(double r_max) const;
   const SpectralEwald& wave() const { return *wave_; }
   // Bytes held (pair blocks, grid, weights).
   long memory() const;
@@ -74,6 +78,7 @@ class EwaldOperator {
   std::unique_ptr<FastEwaldPlan> real_plan_;  // ξ, r_cut, no wave vectors
   Mat11 self_, self_real_;                    // M_ii and M_ii − Σ_k T(k)
   std::vector<std::pair<int, int>> pairs_;    // i < j, r < r_cut
+  std::vector<double> distance_;              // their minimum-image distances
   std::vector<Mat11, Eigen::aligned_allocator<Mat11>> blocks_;  // M(i, j) real space
   std::optional<SpectralEwald> wave_;
   Seconds seconds_;

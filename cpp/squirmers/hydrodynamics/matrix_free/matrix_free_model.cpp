@@ -94,6 +94,9 @@ void MatrixFreeModel::update(box::ConstRefX3 x, box::ConstRefX3 e, const box::La
   schur_.compute(s);
   if (schur_.info() != Eigen::Success)
     throw core::SimulationError("matrix-free stokesian: the near-field preconditioner L + P M̃⁻¹ Pᵀ is not positive definite");
+  // M_near: sparse Cholesky of the near part of M∞ (M̃ alone if it is not positive definite).
+  near_far_.compute(far_.near_part(kMatrixFreeNearMobilityRange));
+  near_far_ok_ = near_far_.info() == Eigen::Success;
   // Caches of the last update become warm starts.
   if (strain_) warm_strain_ = strain_->lambda;
   if (!squirm_.empty()) warm_squirm_ = squirm_.begin()->second.lambda;
@@ -109,11 +112,15 @@ VectorXd MatrixFreeModel::self_inverse(const VectorXd& v) const {
   return z;
 }
 
+VectorXd MatrixFreeModel::near_mobility_inverse(const VectorXd& v) const {
+  return near_far_ok_ ? VectorXd(near_far_.solve(v)) : self_inverse(v);
+}
+
 VectorXd MatrixFreeModel::far_solve(const VectorXd& v, VectorXd& x0, double tol, const char* what) const {
   const auto t0 = std::chrono::steady_clock::now();
   const LinearOperator a = [this](const VectorXd& x, VectorXd& y) { far_.apply(x, y); };
-  const LinearOperator m = [this](const VectorXd& r, VectorXd& z) { z = self_inverse(r); };
-  if (x0.size() != v.size()) x0 = self_inverse(v);
+  const LinearOperator m = [this](const VectorXd& r, VectorXd& z) { z = near_mobility_inverse(r); };
+  if (x0.size() != v.size()) m(v, x0);
   const KrylovResult r = conjugate_gradient(a, m, v, x0, tol, kMatrixFreeMaxIterations);
   timings_.iterations += r.iterations;
   last_far_ = r.iterations;
@@ -184,7 +191,7 @@ void MatrixFreeModel::solve(const MatrixXd& b, MatrixXd& u, bool exact) {
   const auto t0 = std::chrono::steady_clock::now();
   const double tol = exact ? std::min(tol_, kMatrixFreeExactTol) : tol_;
   const Eigen::Index nl = K * n_, nu = 6 * n_;
-  // A (λ, U) = ((M λ − Pᵀ U)/m0, P λ + L U); K⁻¹ (r1, r2) = (z1, Ŝ⁻¹(r2 − P z1)), z1 = m0 M̃⁻¹ r1.
+  // A (λ, U) = ((M λ − Pᵀ U)/m0, P λ + L U); K⁻¹ (r1, r2) = (z1, Ŝ⁻¹(r2 − P z1)), z1 = m0 M_near⁻¹ r1.
   VectorXd ml;
   const LinearOperator a = [&](const VectorXd& x, VectorXd& y) {
     const VectorXd lambda = x.head(nl), vu = x.tail(nu);
@@ -195,7 +202,7 @@ void MatrixFreeModel::solve(const MatrixXd& b, MatrixXd& u, bool exact) {
   };
   const LinearOperator m = [&](const VectorXd& r, VectorXd& z) {
     z.resize(nl + nu);
-    z.head(nl) = m0_ * self_inverse(r.head(nl));
+    z.head(nl) = m0_ * near_mobility_inverse(r.head(nl));
     z.tail(nu) = schur_.solve(VectorXd(r.tail(nu) - velocity_part(z.head(nl))));
   };
   u.resize(b.rows(), b.cols());
@@ -242,7 +249,8 @@ void MatrixFreeModel::velocity_stresslets(const MatrixXd& u, std::vector<RowMatX
 long MatrixFreeModel::memory() const {
   long near = static_cast<long>(near_.pairs.size()) * static_cast<long>(sizeof(Mat22) + sizeof(box::Pair));
   near += static_cast<long>(l_.nonZeros()) * 12;
-  const long factor = static_cast<long>(schur_.matrixL().nestedExpression().nonZeros()) * 12;
+  const long factor = (static_cast<long>(schur_.matrixL().nestedExpression().nonZeros()) +
+                       static_cast<long>(near_far_.matrixL().nestedExpression().nonZeros())) * 12;
   return far_.memory() + near + factor;
 }
 

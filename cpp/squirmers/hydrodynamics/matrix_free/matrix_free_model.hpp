@@ -18,17 +18,20 @@
 // both residual blocks in force units). Eliminating λ gives back (P (M∞)⁻¹ Pᵀ + L) U* = b.
 // GMRES with the right preconditioner (block lower triangular; Murphy, Golub & Wathen 2000
 // for the exact Schur complement)
-//     K = [ M̃/m0  0 ; P  Ŝ ],   Ŝ = L + P M̃⁻¹ Pᵀ,
-// M̃ the block diagonal of M∞ (the self block M_ii, 11 × 11, one for all particles): Ŝ is the
-// near-field resistance plus each sphere's own far-field resistance, sparse and positive
-// definite, factorised once per update (sparse Cholesky, AMD ordering; FSD precondition with
-// the incomplete Cholesky of the same near-field matrix). With M̃ = M∞ GMRES would stop after
-// two iterations; the lubrication singularities are all inside Ŝ, so the iteration count is
-// bounded as gaps close (tested at gaps of 1e-6).
+//     K = [ M_near/m0  0 ; P  Ŝ ],   Ŝ = L + P M̃⁻¹ Pᵀ,
+// M̃ the block diagonal of M∞ (the self block M_ii, 11 × 11, one for all particles) and
+// M_near M̃ plus the real-space blocks of the pairs closer than kMatrixFreeNearMobilityRange
+// (sparse Cholesky; M̃ where that factorisation fails). Ŝ is the near-field resistance plus
+// each sphere's own far-field resistance, sparse and positive definite, factorised once per
+// update (sparse Cholesky, AMD ordering; FSD precondition with the incomplete Cholesky of the
+// same near-field matrix). With M_near = M̃ = M∞ GMRES would stop after two iterations; the
+// lubrication singularities are all inside Ŝ, so the iteration count is bounded as gaps close
+// (tested at gaps of 1e-6). It grows with N as the long-wave collective modes of M∞ do
+// (eigenvalues ∝ (L/a)², docs/matrix_free.md).
 //
 // The other products with (M∞)⁻¹ (Φ:E, F_sq, R_SE:E, R_SU·U) are solves M∞ λ = v by
 // conjugate gradients (M∞ is symmetric positive definite, docs/dynamics.md) preconditioned by
-// M̃⁻¹; λ for (0, E) and for the squirming V are kept per update (add_strain_force and
+// M_near⁻¹; λ for (0, E) and for the squirming V are kept per update (add_strain_force and
 // strain_stresslet share one, the force balance and the stress the other), λ of a solved U*
 // is the saddle point's own. Every solve is warm-started from the previous update's
 // solution. Stopping: relative residual ≤ solver_tol for the force balance; the stress
@@ -52,6 +55,10 @@ namespace squirmers::hydrodynamics {
 inline constexpr int kMatrixFreeMaxIterations = 1000;
 inline constexpr int kMatrixFreeRestart = 60;    // GMRES restart length
 inline constexpr double kMatrixFreeExactTol = 1e-10;
+// The CG preconditioner of M∞: its self blocks and the real-space blocks of pairs closer than
+// this (centre distance; measured at N = 216, c = 0.1: 47 → 37 iterations to 1e-10 against
+// the self blocks alone, 36 with 4 or 6).
+inline constexpr double kMatrixFreeNearMobilityRange = 3.0;
 
 class MatrixFreeModel final : public Model {
  public:
@@ -74,7 +81,7 @@ class MatrixFreeModel final : public Model {
   // Iterations of the last saddle-point solve (its first column) and of the last M∞ solve.
   int last_saddle_iterations() const { return last_saddle_; }
   int last_far_iterations() const { return last_far_; }
-  // Bytes held by the far-field operator, the near blocks and the preconditioner's factor.
+  // Bytes held by the far-field operator, the near blocks and the preconditioners' factors.
   long memory() const;
 
  private:
@@ -84,8 +91,9 @@ class MatrixFreeModel final : public Model {
   Eigen::VectorXd near_times(const Eigen::VectorXd& v) const;
   // (M∞)⁻¹ (0, E) of this update to relative residual tol (cached).
   const Eigen::VectorXd& strain_response(const Vec5& e, double tol) const;
-  // M̃⁻¹ v block by block (11N).
+  // M̃⁻¹ v block by block and M_near⁻¹ v (11N).
   Eigen::VectorXd self_inverse(const Eigen::VectorXd& v) const;
+  Eigen::VectorXd near_mobility_inverse(const Eigen::VectorXd& v) const;
 
   ResistanceFunctions exact_;
   double r_lub_, tol_;
@@ -94,6 +102,8 @@ class MatrixFreeModel final : public Model {
   Eigen::SparseMatrix<double> l_;                                   // L (6N × 6N)
   Eigen::SimplicialLLT<Eigen::SparseMatrix<double>, Eigen::Lower> schur_;  // Ŝ
   Eigen::LLT<Mat11> self_llt_;
+  Eigen::SimplicialLLT<Eigen::SparseMatrix<double>, Eigen::Lower> near_far_;  // near part of M∞
+  bool near_far_ok_ = false;
   double m0_ = 1.0;
   // Caches of this update and warm starts from the last.
   struct Cached {

@@ -54,7 +54,7 @@ SpectralEwaldGrid spectral_ewald_grid(double xi, double k_cut, const EwaldLattic
 }
 
 SpectralEwald::SpectralEwald(double xi, const EwaldLattice& lattice, const SpectralEwaldGrid& grid)
-    : xi_(xi), lattice_(lattice), grid_(grid), fft_(grid.n[0], grid.n[1], grid.n[2]) {
+    : xi_(xi), lattice_(lattice), grid_(grid), fft_(grid.n[0], grid.n[1], grid.n[2], kGrand) {
   const int n0 = grid.n[0], n1 = grid.n[1], n2 = grid.n[2], h2 = fft_.half();
   const core::Mat3& b = lattice_.reciprocal();
   const double s2 = grid.sigma * grid.sigma, q = 1.0 / (4.0 * xi * xi);
@@ -144,7 +144,7 @@ void SpectralEwald::apply(const Eigen::VectorXd& v, Eigen::VectorXd& y) {
   }
   // 2. Forward transforms.
   const long modes = fft_.modes();
-  for (int c = 0; c < kGrand; ++c) fft_.forward(field_.data() + c, kGrand, spectrum_.data() + c * modes);
+  fft_.forward(field_.data(), spectrum_.data());
   // 3. Per mode: f = g̃ P τ^H ŝ, ŷ = τ f (+ the UL/ΩF correction), in place.
   const Complex I(0.0, 1.0);
   const auto& basis = core::vec5_basis();
@@ -175,7 +175,7 @@ void SpectralEwald::apply(const Eigen::VectorXd& v, Eigen::VectorXd& y) {
     for (int p = 0; p < 5; ++p) s[(6 + p) * modes] = I * ae * bk[p].cast<Complex>().dot(f);
   }
   // 4. Inverse transforms.
-  for (int c = 0; c < kGrand; ++c) fft_.inverse(spectrum_.data() + c * modes, field_.data() + c, kGrand);
+  fft_.inverse(spectrum_.data(), field_.data());
   // 5. Interpolate, with the quadrature weight V/n_pts.
   const double dv = lattice_.volume() / static_cast<double>(fft_.points());
   for (int j = 0; j < n_; ++j) {
