@@ -1,6 +1,7 @@
 #include "squirmers/hydrodynamics/matrix_free/matrix_free_model.hpp"
 
 #include <chrono>
+#include <limits>
 #include <cmath>
 #include <utility>
 
@@ -81,7 +82,7 @@ void MatrixFreeModel::update(box::ConstRefX3 x, box::ConstRefX3 e, const box::La
             const int r = 6 * idx[a] + row, s = 6 * idx[c] + col;
             const double value = near_.delta[q](K * a + row, K * c + col);
             tl.emplace_back(r, s, value);
-            if (r >= s) ts.emplace_back(r, s, value);
+            if (r >= s && p.r < kMatrixFreeNearResistanceRange) ts.emplace_back(r, s, value);
           }
   }
   for (int k = 0; k < n_; ++k)
@@ -97,6 +98,7 @@ void MatrixFreeModel::update(box::ConstRefX3 x, box::ConstRefX3 e, const box::La
   // M_near: sparse Cholesky of the near part of M∞ (M̃ alone if it is not positive definite).
   near_far_.compute(far_.near_part(kMatrixFreeNearMobilityRange));
   near_far_ok_ = near_far_.info() == Eigen::Success;
+  build_collective_modes(x, lattice);
   // Caches of the last update become warm starts.
   if (strain_) warm_strain_ = strain_->lambda;
   if (!squirm_.empty()) warm_squirm_ = squirm_.begin()->second.lambda;
@@ -112,8 +114,44 @@ VectorXd MatrixFreeModel::self_inverse(const VectorXd& v) const {
   return z;
 }
 
+void MatrixFreeModel::build_collective_modes(box::ConstRefX3 x, const box::Lattice& lattice) {
+  const EwaldLattice el(lattice.rows());
+  double shortest = std::numeric_limits<double>::infinity();
+  for (int a = 0; a < 3; ++a) shortest = std::min(shortest, el.reciprocal().row(a).norm());
+  const std::vector<core::Vec3> ks = el.reciprocal_half_points(kMatrixFreeCollectiveShells * shortest * (1 + 1e-9));
+  const int m = 4 * static_cast<int>(ks.size());
+  wave_modes_.setZero(K * n_, m);
+  VectorXd d(m);
+  const double xi = far_.xi();
+  for (size_t q = 0; q < ks.size(); ++q) {
+    const core::Vec3& k = ks[q];
+    const double k2 = k.squaredNorm(), af = 1.0 - k2 / 6.0;
+    const double g = 2.0 * (1.0 + k2 / (4 * xi * xi)) * std::exp(-k2 / (4 * xi * xi)) * af * af / (lattice.volume() * k2);
+    const core::Vec3 p1 = k.unitOrthogonal(), p2 = k.normalized().cross(p1);
+    for (int i = 0; i < n_; ++i) {
+      const double th = k.dot(x.row(i).transpose()), c = std::cos(th), s = std::sin(th);
+      wave_modes_.block<3, 1>(K * i, 4 * q) = c * p1;
+      wave_modes_.block<3, 1>(K * i, 4 * q + 1) = s * p1;
+      wave_modes_.block<3, 1>(K * i, 4 * q + 2) = c * p2;
+      wave_modes_.block<3, 1>(K * i, 4 * q + 3) = s * p2;
+    }
+    d.segment<4>(4 * q).setConstant(g);
+  }
+  wave_modes_solved_.resize(K * n_, m);
+  for (int c = 0; c < m; ++c) {
+    const VectorXd col = wave_modes_.col(c);
+    wave_modes_solved_.col(c) = near_far_ok_ ? VectorXd(near_far_.solve(col)) : self_inverse(col);
+  }
+  Eigen::MatrixXd cap = wave_modes_.transpose() * wave_modes_solved_;
+  cap.diagonal() += d.cwiseInverse();
+  capacitance_.compute(cap);
+}
+
 VectorXd MatrixFreeModel::near_mobility_inverse(const VectorXd& v) const {
-  return near_far_ok_ ? VectorXd(near_far_.solve(v)) : self_inverse(v);
+  // (A + U D Uᵀ)⁻¹ v = A⁻¹v − A⁻¹U (D⁻¹ + Uᵀ A⁻¹ U)⁻¹ Uᵀ A⁻¹ v.
+  VectorXd z = near_far_ok_ ? VectorXd(near_far_.solve(v)) : self_inverse(v);
+  if (wave_modes_.cols() > 0) z -= wave_modes_solved_ * capacitance_.solve(VectorXd(wave_modes_.transpose() * z));
+  return z;
 }
 
 VectorXd MatrixFreeModel::far_solve(const VectorXd& v, VectorXd& x0, double tol, const char* what) const {

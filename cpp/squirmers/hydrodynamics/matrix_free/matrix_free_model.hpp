@@ -21,8 +21,13 @@
 //     K = [ M_near/m0  0 ; P  Ŝ ],   Ŝ = L + P M̃⁻¹ Pᵀ,
 // M̃ the block diagonal of M∞ (the self block M_ii, 11 × 11, one for all particles) and
 // M_near M̃ plus the real-space blocks of the pairs closer than kMatrixFreeNearMobilityRange
-// (sparse Cholesky; M̃ where that factorisation fails). Ŝ is the near-field resistance plus
-// each sphere's own far-field resistance, sparse and positive definite, factorised once per
+// plus the longest waves of the Stokeslet sum, U D Uᵀ with U the force-channel modes
+// cos(k·x_i) p, sin(k·x_i) p (p ⊥ k) and D = 2 φ(k)(1 − k²/6)²/(V k²), for the wave vectors
+// shorter than kMatrixFreeCollectiveShells × the shortest (the collective modes that make
+// M∞'s eigenvalues grow as (L/a)²), inverted by the Woodbury identity
+// (sparse Cholesky; M̃ where that factorisation fails). Ŝ is the near-field resistance of the
+// pairs closer than kMatrixFreeNearResistanceRange plus each sphere's own far-field
+// resistance, sparse and positive definite, factorised once per
 // update (sparse Cholesky, AMD ordering; FSD precondition with the incomplete Cholesky of the
 // same near-field matrix). With M_near = M̃ = M∞ GMRES would stop after two iterations; the
 // lubrication singularities are all inside Ŝ, so the iteration count is bounded as gaps close
@@ -53,12 +58,20 @@
 namespace squirmers::hydrodynamics {
 
 inline constexpr int kMatrixFreeMaxIterations = 1000;
-inline constexpr int kMatrixFreeRestart = 60;    // GMRES restart length
+inline constexpr int kMatrixFreeRestart = 100;   // GMRES restart length
 inline constexpr double kMatrixFreeExactTol = 1e-10;
 // The CG preconditioner of M∞: its self blocks and the real-space blocks of pairs closer than
 // this (centre distance; measured at N = 216, c = 0.1: 47 → 37 iterations to 1e-10 against
 // the self blocks alone, 36 with 4 or 6).
 inline constexpr double kMatrixFreeNearMobilityRange = 3.0;
+// Long-wave modes added to M_near (below): every wave vector shorter than this many times the
+// shortest reciprocal lattice vector (the 13 of a cube's first three shells, 52 columns).
+inline constexpr double kMatrixFreeCollectiveShells = 3.0;
+// The pairs of L kept in Ŝ (centre distance; L itself keeps every pair to r_lub). Measured at
+// N = 2048, c = 0.1 (benchmarks/matrix_free.cpp, docs/matrix_free.md): 2.5, 3 and r_lub = 4
+// take the same 215 iterations, but with r_lub the near graph percolates (about 6 neighbours
+// each) and the sparse Cholesky fills in: update 2.7 s against 0.7 s at 2.5.
+inline constexpr double kMatrixFreeNearResistanceRange = 2.5;
 
 class MatrixFreeModel final : public Model {
  public:
@@ -104,6 +117,11 @@ class MatrixFreeModel final : public Model {
   Eigen::LLT<Mat11> self_llt_;
   Eigen::SimplicialLLT<Eigen::SparseMatrix<double>, Eigen::Lower> near_far_;  // near part of M∞
   bool near_far_ok_ = false;
+  // The long-wave Stokeslet modes U (11N × m, force rows) with weights D: M_near + U D Uᵀ,
+  // inverted by Woodbury: A⁻¹U (A = M_near) and the factor of D⁻¹ + Uᵀ A⁻¹ U.
+  Eigen::MatrixXd wave_modes_, wave_modes_solved_;
+  Eigen::LLT<Eigen::MatrixXd> capacitance_;
+  void build_collective_modes(box::ConstRefX3 x, const box::Lattice& lattice);
   double m0_ = 1.0;
   // Caches of this update and warm starts from the last.
   struct Cached {
