@@ -128,14 +128,14 @@ def _min_image(d, side, delta):
 
 
 def test_matrix_free_run_equals_the_dense_run(tmp_path):
-    """solver = "matrix-free" (docs/matrix_free.md) from a scene file: the same trajectory and
-    stress as the dense stokesian model. Per evaluation the two agree to 4e-8 of the largest
+    """solver = "matrix-free" (docs/matrix_free.md) from a scene file (N = 27: L/2 = 5.2 > r_lub):
+    the same trajectory and stress as the dense stokesian model. Per evaluation the two agree to 4e-8 of the largest
     entry (2 κ(M∞) · 2 ewald_tol with ewald_tol 1e-9, cpp/tests/test_matrix_free.cpp); over
     the 60 AB4 steps of dt = 1e-3 the positions then differ by at most
     60 · 1e-3 · 4e-8 · max|U| ~ 1e-8 (max|U| < 5 here), and the stress by 4e-8 of its largest
     entry plus what the moved positions change (same order): bounds 1e-8 and 1e-7 relative.
     Control: the lubrication model (no far field) differs by more than 1e-3."""
-    common = dict(t_end=0.06, average_from=0.02, hydrodynamics="stokesian", Sq=1.0, beta=5.0,
+    common = dict(n=27, t_end=0.06, average_from=0.02, hydrodynamics="stokesian", Sq=1.0, beta=5.0,
                   J_sh=0.01, ewald_tol=1e-9, solver_tol=1e-12)
     runs = {}
     for name, keys in {"dense": dict(common, solver="dense"),
@@ -144,7 +144,7 @@ def test_matrix_free_run_equals_the_dense_run(tmp_path):
         path = tmp_path / f"{name}.h5"
         driver.run(scene_file.loads(tiny_text(**keys)), path)
         with runfile.RunFile(path) as f:
-            runs[name] = (f.read("position"), f.read("stress"))
+            runs[name] = (f.read("position"), f.read("stress_pieces"))
     (xd, sd), (xm, sm), (xc, sc) = runs["dense"], runs["matrix-free"], runs["control"]
     scale = np.abs(sd).max()
     assert np.abs(xm - xd).max() < 1e-8

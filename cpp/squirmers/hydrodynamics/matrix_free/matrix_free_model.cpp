@@ -223,6 +223,8 @@ void MatrixFreeModel::add_squirming(const forcing::SquirmingModel& squirming, do
     fl.segment<6>(6 * k) += g.head<6>();
     if (stresslet) stresslet->row(k) += g.tail<5>().transpose();
   }
+  if (squirming.uses_pairs())  // the far partners' B1 source dipoles, as in the dense model
+    add_far_source_dipoles(lattice_, x_, e_, pairs_, r_lub_, r_lub_, B1, fl, stresslet);
 }
 
 void MatrixFreeModel::solve(const MatrixXd& b, MatrixXd& u, bool exact) {
