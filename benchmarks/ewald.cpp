@@ -90,7 +90,7 @@ int main() {
       const auto pairs = box::find_pairs(per.lattice(0.0), x, box::kNoCutoff);
       const double t_mi = median_ms(5, [&] { hydrodynamics::assemble_far_mobility(64, pairs, m); });
       forcing::Forcing f;
-      f.shear_rate = 1.0;
+      f.gradient = forcing::simple_shear(1.0);
       hydrodynamics::ModelSpec spec;
       spec.kind = hydrodynamics::ModelKind::Stokesian;
       RowMatX3 U, W;

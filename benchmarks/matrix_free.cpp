@@ -61,7 +61,7 @@ int main(int argc, char** argv) {
   const int evaluations = 1 + (argc > 6 ? std::atoi(argv[6]) : 3);
   const double L = std::cbrt(4 * M_PI * n / (3 * c));
   forcing::Forcing f;
-  f.shear_rate = 1.0;
+  f.gradient = forcing::simple_shear(1.0);
   f.B1 = 1.5;  // Sq = 1
   f.B2 = 7.5;  // β = 5
   const box::Domain dom = box::Domain::lees_edwards(L, 1.0);

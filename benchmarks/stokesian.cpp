@@ -45,7 +45,7 @@ double solve_time(hydrodynamics::ModelKind h, int n, double c, double r_lub, int
   const double L = side(n, c);
   const auto conf = dynamics::random_configuration(n, L, per, 1e-3, 1);
   forcing::Forcing f;
-  f.shear_rate = 1.0;
+  f.gradient = forcing::simple_shear(1.0);
   f.B1 = 1.5;
   f.B2 = 7.5;
   hydrodynamics::ModelSpec spec;
@@ -94,7 +94,7 @@ double explicit_inverse_time(int n, double c, int reps) {
 double mean_hxy(hydrodynamics::ModelKind h, const dynamics::Configuration& conf, double L, double r_lub) {
   const bool per = h != ModelKind::Stokesian;
   forcing::Forcing f;
-  f.shear_rate = 1.0;
+  f.gradient = forcing::simple_shear(1.0);
   hydrodynamics::ModelSpec spec;
   spec.kind = h;
   spec.r_lub = r_lub;

@@ -43,6 +43,7 @@ void bind_dynamics(py::module_& m) {
 
   // Enumerations with the names of their core::Names tables (one source for the strings).
   bind_names<DomainType>(d, "DomainType");
+  bind_names<FlowType>(d, "FlowType");
   bind_names<InitialType>(d, "InitialType");
   bind_names<IntegratorType>(d, "IntegratorType");
   bind_names<hydrodynamics::SolverKind>(d, "SolverChoice");
@@ -54,6 +55,7 @@ void bind_dynamics(py::module_& m) {
       .def_readwrite("n", &Scene::n)
       .def_readwrite("c", &Scene::c)
       .def_readwrite("domain", &Scene::domain)
+      .def_readwrite("flow", &Scene::flow)
       .def_readwrite("Sq", &Scene::Sq)
       .def_readwrite("beta", &Scene::beta)
       .def_readwrite("squirming", &Scene::squirming)

@@ -26,7 +26,7 @@ inline Physics all_forcing(hydrodynamics::ModelKind h) {
   Physics t;
   t.model.kind = h;
   t.model.solver = hydrodynamics::SolverKind::Dense;
-  t.forcing.shear_rate = 1.0;
+  t.forcing.gradient = forcing::simple_shear(1.0);
   t.forcing.B1 = 1.5;
   t.forcing.B2 = 7.5;
   t.forcing.gravity_torque = 2.0;

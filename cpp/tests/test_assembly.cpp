@@ -352,6 +352,34 @@ TEST(ForceBalance, ForcingAndModelValidateNameTheField) {
   }
 }
 
+TEST(Forcing, LinearFlowsGiveTheirStrainAndVorticity) {
+  // Simple shear Γ = γ̇ x̂ŷ: E∞ = (γ̇/2)(x̂ŷ + ŷx̂), Ω∞ = −(γ̇/2)ẑ, u∞ = (γ̇y, 0, 0) exactly
+  // (the values the shear-only code had); planar extension: E∞ = Γ = diag(ε̇, −ε̇, 0), Ω∞ = 0.
+  // Exact comparisons: every entry is a product of γ̇ with 0, ½ or 1.
+  forcing::Forcing f;
+  EXPECT_FALSE(f.flows());
+  f.gradient = forcing::simple_shear(2.0);
+  core::Mat3 e = core::Mat3::Zero();
+  e(0, 1) = e(1, 0) = 1.0;
+  EXPECT_EQ(f.strain(), core::to_vec5(e));
+  EXPECT_EQ(f.omega_inf(), Vec3(0.0, 0.0, -1.0));
+  EXPECT_EQ(f.u_inf(Vec3(0.3, -0.7, 5.0)), Vec3(-1.4, 0.0, 0.0));
+  f.gradient = forcing::planar_extension(2.0);
+  EXPECT_EQ(f.strain(), core::to_vec5(core::Vec3(2.0, -2.0, 0.0).asDiagonal().toDenseMatrix()));
+  EXPECT_EQ(f.omega_inf(), Vec3::Zero());
+  EXPECT_EQ(f.u_inf(Vec3(0.3, -0.7, 5.0)), Vec3(0.6, 1.4, 0.0));
+  // A flow with a trace (not incompressible) or a NaN is refused, naming the gradient.
+  f.gradient(2, 2) = 1.0;
+  EXPECT_THROW(f.validate(), std::invalid_argument);
+  f.gradient(2, 2) = std::nan("");
+  try {
+    f.validate();
+    ADD_FAILURE() << "a NaN gradient was accepted";
+  } catch (const std::invalid_argument& ex) {
+    EXPECT_NE(std::string(ex.what()).find("velocity gradient"), std::string::npos) << ex.what();
+  }
+}
+
 // ---------------------------------------------------------------- against resistance::pair_blocks
 
 #include "squirmers/resistance/pair_matrix.hpp"

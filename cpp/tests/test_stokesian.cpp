@@ -215,7 +215,7 @@ TEST(Stokesian, TwoSpheresMoveAndStressAsThePairwiseModel) {
   {
     const Hydrodynamics h = ModelKind::Stokesian;
     test_support::Physics t = terms(h, 10.0);
-    t.forcing.shear_rate = 1.0;
+    t.forcing.gradient = forcing::simple_shear(1.0);
     t.forcing.B1 = 1.5;
     t.forcing.B2 = 3.0;
     t.forcing.gravity_torque = 0.7;
@@ -338,7 +338,7 @@ TEST(Stokesian, InertSpheresTranslationInvariantAndLeesEdwardsImage) {
     const auto dom = per ? box::Domain::lees_edwards(L, 1.0) : box::Domain::unbounded();
     const auto conf = dynamics::random_configuration(n, L, per, 1e-2, 9);
     test_support::Physics t = terms(h);
-    t.forcing.shear_rate = 1.0;
+    t.forcing.gradient = forcing::simple_shear(1.0);
     dynamics::ForceBalance fb = test_support::balance(dom, t, hydrodynamics::default_resistance(),
                               std::make_shared<forcing::SolitarySquirming>());
     fb.solve(conf.x, conf.e, fb.domain().lattice(0.0), U0, W0);
@@ -355,7 +355,7 @@ TEST(Stokesian, InertSpheresTranslationInvariantAndLeesEdwardsImage) {
   RowMatX3 xu(2, 3);
   xu << 5.0, 19.0, 5.0, 6.3, 20.6, 5.4;
   test_support::Physics t = terms(ModelKind::Lubrication);
-  t.forcing.shear_rate = 1.0;
+  t.forcing.gradient = forcing::simple_shear(1.0);
   t.model.solver = hydrodynamics::SolverKind::Sparse;
   dynamics::ForceBalance fp = test_support::balance(box::Domain::lees_edwards(side, 1.0), t,
                                                     hydrodynamics::default_resistance(),
@@ -377,7 +377,7 @@ TEST(Stokesian, LargeBoxLimitAndEinstein) {
   e << 1.0, 0.0, 0.0;
   for (Hydrodynamics h : {ModelKind::Pairwise, ModelKind::Stokesian, ModelKind::Lubrication}) {
     test_support::Physics t = terms(h);
-    t.forcing.shear_rate = 1.0;
+    t.forcing.gradient = forcing::simple_shear(1.0);
     stress::StressEvaluator ev = test_support::evaluator(box::Domain::unbounded(), t, hydrodynamics::default_resistance(),
                                      std::make_shared<forcing::SolitarySquirming>());
     const auto s = ev.evaluate(x, e, 0.0);
@@ -387,7 +387,7 @@ TEST(Stokesian, LargeBoxLimitAndEinstein) {
   x2 << 0, 0, 0, 24.0, 32.0, 0.0;
   e2 << 1, 0, 0, 1, 0, 0;
   test_support::Physics t = terms(ModelKind::Stokesian);
-  t.forcing.shear_rate = 1.0;
+  t.forcing.gradient = forcing::simple_shear(1.0);
   stress::StressEvaluator ev = test_support::evaluator(box::Domain::unbounded(), t, hydrodynamics::default_resistance(),
                                    std::make_shared<forcing::SolitarySquirming>());
   const auto s = ev.evaluate(x2, e2, 0.0);

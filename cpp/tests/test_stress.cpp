@@ -27,7 +27,7 @@ hydrodynamics::ResistanceScalars table(double s) { return resistance::default_ta
 
 test_support::Physics shear_terms() {
   test_support::Physics t;
-  t.forcing.shear_rate = 1.0;
+  t.forcing.gradient = forcing::simple_shear(1.0);
   return t;
 }
 

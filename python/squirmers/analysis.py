@@ -47,6 +47,20 @@ def rheology(H, c: float) -> dict:
     }
 
 
+def extensional_rheology(H, c: float) -> dict:
+    """Planar-extension viscometric functions of particle-averaged H (..., 3, 3) in
+    mu a^3 eps-dot, for u = eps-dot (x, -y, 0) (docs/extension.md): the planar extensional
+    viscosity eta_E = (sigma_xx - sigma_yy)/eps-dot over its Newtonian 4 mu,
+    1 + (3c/16pi)(H_xx - H_yy), and the neutral-direction one, (sigma_zz - sigma_yy)/eps-dot
+    over its Newtonian 2 mu, 1 + (3c/8pi)(H_zz - H_yy). Both are 1 + 2.5c for isolated
+    spheres (S = (20pi/3) E)."""
+    H = np.asarray(H, dtype=float)
+    return {
+        "eta_E": 1.0 + 3.0 * c / (16.0 * math.pi) * (H[..., 0, 0] - H[..., 1, 1]),
+        "eta_2": 1.0 + 3.0 * c / (8.0 * math.pi) * (H[..., 2, 2] - H[..., 1, 1]),
+    }
+
+
 def block_average(series, n_blocks: int = 8) -> tuple[np.ndarray, np.ndarray]:
     """Mean over axis 0 of an evenly sampled series and its standard error from
     ``n_blocks`` contiguous block means (std of block means / sqrt(n_blocks)); leftover
@@ -325,7 +339,7 @@ def plot_stress_series(record: RheologyRecord, ax=None):
 
 
 __all__ = [
-    "block_average", "format_table", "gap_bins", "mean_orientation",
+    "block_average", "extensional_rheology", "format_table", "gap_bins", "mean_orientation",
     "minimum_image_shell_volume", "orientation_distribution", "pair_distribution",
     "pair_gaps", "plot_orientation_distribution", "plot_pair_distribution",
     "plot_stress_contributions", "plot_stress_series", "plot_viscosity",

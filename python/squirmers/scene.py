@@ -4,8 +4,8 @@ Mirrors ``squirmers::dynamics::Scene`` (cpp/squirmers/dynamics/scene.hpp) field 
 the C++ struct validates (``ValueError`` naming the key and its allowed range). The TOML
 scene files are this same structure.
 
-Units (model.md §1): sphere radius a = 1, viscosity mu = 1. With shear (``Sq`` finite) the
-time unit is 1/shear rate and B1 = (3/2) Sq; in still fluid (``Sq = inf``, the paper's
+Units (model.md §1): sphere radius a = 1, viscosity mu = 1. With a flow (``Sq`` finite) the
+time unit is 1/shear rate (1/strain rate in planar extension) and B1 = (3/2) Sq; in still fluid (``Sq = inf``, the paper's
 convention) the time unit is a/B1 (B1 = 1). B2 = beta * B1. Gravity torque
 T0 = (2/3) B1 G_bh, or ``G_bh_shear`` = G'_bh = G_bh * Sq given directly (inert
 bottom-heavy spheres). Repulsion alpha1 = ``J_sh`` (shear units) or (2/3) B1 ``J_sq``;
@@ -23,6 +23,7 @@ import numpy as np
 from . import _core
 
 _DOMAINS = ("periodic", "unbounded")
+_FLOWS = ("shear", "planar-extension")
 _INITIAL = ("random", "lattice", "explicit")
 _INTEGRATORS = ("ab4", "dopri5", "rosw")
 _SOLVERS = ("auto", "dense", "sparse", "iterative", "matrix-free")
@@ -43,6 +44,8 @@ class Scene:
     Particles and box: ``n`` squirmers at volume fraction ``c``; the cube side is
     L = (4 pi n / (3 c))^(1/3) (periodic Lees-Edwards box, or the region filled by the
     random/lattice start in the ``unbounded`` domain).
+    Flow: ``shear`` (u = (y, 0, 0), the paper's) or ``planar-extension`` (u = (x, -y, 0), the
+    unbounded domain only; docs/extension.md), at unit rate when ``Sq`` is finite.
     Squirming: ``Sq`` = 2 B1 / (3 a shear rate) >= 0 (``inf``: still fluid), ``beta`` = B2/B1;
     ``squirming``: ``pairdb`` (the paper's model, the default: pairwise superposition of the
     squirmer pair database, squirming.md §3) or ``solitary`` (no squirming interactions:
@@ -72,6 +75,7 @@ class Scene:
     n: int = 64
     c: float = 0.1
     domain: str = "periodic"
+    flow: str = "shear"
     Sq: float = 0.0
     beta: float = 0.0
     squirming: str = "pairdb"
@@ -102,6 +106,7 @@ class Scene:
         s.n = int(self.n)
         s.c = float(self.c)
         s.domain = getattr(_core.dynamics.DomainType, _choice("domain", self.domain, _DOMAINS))
+        s.flow = getattr(_core.dynamics.FlowType, _choice("flow", self.flow, _FLOWS))
         s.Sq = float(self.Sq)
         s.beta = float(self.beta)
         s.squirming = getattr(_core.dynamics.SquirmingChoice,

@@ -6,6 +6,7 @@
     [scene]                 # any field of squirmers.Scene; missing ones: the paper's baseline
     n = 64                  # N
     c = 0.1                 # volume fraction
+    flow = "shear"          # or "planar-extension" (domain = "unbounded"; docs/extension.md)
     Sq = 1.0                # 2 B1 / (3 a shear rate); inf: still fluid
     beta = 5.0              # B2 / B1
     squirming = "pairdb"    # the paper's model (default); "solitary": no squirming interactions
@@ -49,7 +50,7 @@ BASELINE_SCENE: dict[str, Any] = {"n": 64, "c": 0.1, "Sq": 1.0, "beta": 5.0, "al
 BASELINE_J = 1e-2
 
 _INT = {"n", "seed"}
-_STR = {"domain", "initial", "integrator", "solver", "squirming", "hydrodynamics"}
+_STR = {"domain", "flow", "initial", "integrator", "solver", "squirming", "hydrodynamics"}
 _OPTIONAL = {"G_bh", "G_bh_shear", "J_sh", "J_sq"}
 _ARRAYS = {"positions", "orientations"}
 
@@ -248,7 +249,9 @@ def dumps(spec: RunSpec) -> str:
         v = getattr(spec.scene, f.name)
         if no_repulsion and f.name == ("J_sh" if math.isfinite(spec.scene.Sq) else "J_sq"):
             v = 0.0  # no repulsion, written so that the baseline default does not apply
-        if v is None:
+        if v is None or (f.name == "flow" and v == "shear"):
+            # flow: written only when it is not simple shear, so that a shear scene's text (and
+            # its campaign key) is the one of the versions before the key existed.
             continue
         if f.name in _ARRAYS:
             v = [[float(x) for x in row] for row in v]

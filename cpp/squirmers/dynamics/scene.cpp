@@ -62,6 +62,10 @@ void Scene::validate() const {
       if (!orientations.row(i).allFinite() || !(orientations.row(i).norm() > 0.0))
         throw std::invalid_argument(concat("orientations[", i, "] must be finite and non-zero"));
   }
+  if (flow == FlowType::PlanarExtension && domain == DomainType::Periodic)
+    throw std::invalid_argument(
+        "flow 'planar-extension' needs domain 'unbounded': a periodic box that follows the extension "
+        "(Kraynik–Reinelt) is not built yet");
   require_greater("dt", dt, 0.0);
   require_greater("tol", tol, 0.0);
   model_spec().validate(domain == DomainType::Periodic ? 0.5 * side()
@@ -92,7 +96,8 @@ box::Domain Scene::make_domain() const {
 
 forcing::Forcing Scene::forcing() const {
   forcing::Forcing f;
-  f.shear_rate = sheared() ? 1.0 : 0.0;
+  const double rate = sheared() ? 1.0 : 0.0;
+  f.gradient = flow == FlowType::Shear ? forcing::simple_shear(rate) : forcing::planar_extension(rate);
   f.B1 = Sq > 0.0 ? B1() : 0.0;
   f.B2 = Sq > 0.0 ? B2() : 0.0;
   f.gravity_torque = gravity_torque();

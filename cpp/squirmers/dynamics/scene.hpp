@@ -2,8 +2,8 @@
 // dimensionless groups. Python mirrors it (python/squirmers/scene.py) and the TOML scene
 // files are this structure.
 //
-// Units: a = μ = 1. With shear (Sq finite) the time unit is 1/γ̇ (γ̇ = 1) and B1 = (3/2)Sq
-// (paper 2.10); in still fluid (Sq = +∞, the paper's convention) the time unit is a/B1
+// Units: a = μ = 1. With a flow (Sq finite) the time unit is 1/γ̇ (γ̇ = 1; in planar
+// extension the strain rate ε̇ = 1 in its place) and B1 = (3/2)Sq (paper 2.10); in still fluid (Sq = +∞, the paper's convention) the time unit is a/B1
 // (B1 = 1). B2 = βB1. Gravity torque T0 = (2/3)B1·G_bh (= G'_bh = G_bh·Sq in shear units,
 // model.md §5), or G'_bh given directly (needed for inert bottom-heavy spheres, Sq = 0).
 // Repulsion α1 = J_sh (shear units) or (2/3)B1·J_sq (paper 3.3); neither: no repulsion.
@@ -20,6 +20,10 @@
 namespace squirmers::dynamics {
 
 enum class DomainType { Periodic, Unbounded };
+// The background flow at unit rate (forcing.hpp): simple shear, γ̇ = 1 (the paper's), or
+// planar extension, E∞ = diag(1, −1, 0) (ε̇ = 1; the unbounded domain only until the
+// Kraynik–Reinelt box exists; docs/extension.md).
+enum class FlowType { Shear, PlanarExtension };
 enum class InitialType { Random, Lattice, Explicit };
 enum class IntegratorType { AB4, DoPri5, RosW };
 // F_sq (model.md §3): PairDB, the paper's model, the pairwise superposition of the squirmer
@@ -33,6 +37,7 @@ struct Scene {
   int n = 64;
   double c = 0.1;
   DomainType domain = DomainType::Periodic;
+  FlowType flow = FlowType::Shear;
   // Squirming: Sq = 2B1/(3aγ̇) ≥ 0, or +∞ for still fluid; β = B2/B1.
   double Sq = 0.0;
   double beta = 0.0;
@@ -99,6 +104,11 @@ template <>
 struct Names<dynamics::DomainType> {
   static constexpr const char* key = "domain";
   static constexpr std::array<std::pair<dynamics::DomainType, const char*>, 2> table{{{dynamics::DomainType::Periodic, "periodic"}, {dynamics::DomainType::Unbounded, "unbounded"}}};
+};
+template <>
+struct Names<dynamics::FlowType> {
+  static constexpr const char* key = "flow";
+  static constexpr std::array<std::pair<dynamics::FlowType, const char*>, 2> table{{{dynamics::FlowType::Shear, "shear"}, {dynamics::FlowType::PlanarExtension, "planar-extension"}}};
 };
 template <>
 struct Names<dynamics::InitialType> {

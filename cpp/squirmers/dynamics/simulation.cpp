@@ -138,10 +138,10 @@ void Simulation::rhs(const VectorXd& y, double t, VectorXd& f) {
   f.resize(6 * n_);
   MapX3 dx(f.data(), n_, 3), de(f.data() + 3 * n_, n_, 3);
   const core::Vec3 w_inf = balance_.forcing().omega_inf();
-  const double shear = balance_.forcing().shear_rate;
+  const core::Mat3& gradient = balance_.forcing().gradient;
   for (int i = 0; i < n_; ++i) {
-    dx.row(i) = U_.row(i);
-    dx(i, 0) += shear * x(i, 1);
+    // dx/dt = U* + Γ·x: in simple shear Γ·x = (γ̇y, 0, 0) exactly (the zero entries add ±0).
+    dx.row(i) = U_.row(i) + x.row(i) * gradient.transpose();
     const core::Vec3 w = w_inf + W_.row(i).transpose();
     de.row(i) = w.cross(e.row(i).transpose()).transpose();
   }

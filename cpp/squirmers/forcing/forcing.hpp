@@ -9,10 +9,15 @@
 
 namespace squirmers::forcing {
 
+// The velocity gradients of the linear background flows, Γ_ij = ∂u∞_i/∂x_j (u∞ = Γ·x, 1/time):
+// simple shear u∞ = (γ̇y, 0, 0) (paper 2.2–2.3), E∞ = (γ̇/2)(x̂ŷ + ŷx̂), Ω∞ = −(γ̇/2)ẑ;
+// planar extension u∞ = ε̇(x, −y, 0), E∞ = ε̇ diag(1, −1, 0), Ω∞ = 0 (docs/extension.md).
+core::Mat3 simple_shear(double shear_rate);
+core::Mat3 planar_extension(double strain_rate);
+
 struct Forcing {
-  // Simple shear u∞ = (γ̇y, 0, 0), E∞ = (γ̇/2)(x̂ŷ + ŷx̂), Ω∞ = −(γ̇/2)ẑ (paper 2.2–2.3);
-  // 0: still fluid.
-  double shear_rate = 0.0;
+  // The background flow's velocity gradient Γ (traceless); zero: still fluid.
+  core::Mat3 gradient = core::Mat3::Zero();
   double B1 = 0.0, B2 = 0.0;          // squirming modes (velocity units)
   double gravity_torque = 0.0;        // T0 of T_i = T0 ĝ × e_i (model.md §5)
   core::Vec3 g_hat{0.0, 0.0, -1.0};   // direction of gravity (unit)
@@ -21,14 +26,15 @@ struct Forcing {
 
   // std::invalid_argument naming the field and its range.
   void validate() const;
-  bool flows() const { return shear_rate != 0.0; }
+  bool flows() const { return !gradient.isZero(0.0); }
   bool squirms() const { return B1 != 0.0 || B2 != 0.0; }
   bool turns() const { return gravity_torque != 0.0; }
   bool repels() const { return alpha1 > 0.0; }
-  // u∞(x), E∞ (traceless 5-vector, core/tensor.hpp) and Ω∞.
-  core::Vec3 u_inf(const core::Vec3& x) const { return {shear_rate * x.y(), 0.0, 0.0}; }
+  // u∞(x) = Γ·x, E∞ = (Γ + Γᵀ)/2 (traceless 5-vector, core/tensor.hpp) and the angular
+  // velocity Ω∞ = ½ ∇ × u∞, (Ω∞)_k = ½ ε_kij Γ_ji.
+  core::Vec3 u_inf(const core::Vec3& x) const { return gradient * x; }
   core::Vec5 strain() const;
-  core::Vec3 omega_inf() const { return {0.0, 0.0, -0.5 * shear_rate}; }
+  core::Vec3 omega_inf() const;
 };
 
 }  // namespace squirmers::forcing

@@ -68,6 +68,8 @@ dynamics::Scene RunFile::scene() const {
   s.n = static_cast<int>(read_attr_int(g, "n"));
   s.c = read_attr_double(g, "c");
   s.domain = core::parse<dynamics::DomainType>(read_attr_string(g, "domain"));
+  // Absent in run files written before the flow key: simple shear.
+  if (has_attr(g, "flow")) s.flow = core::parse<dynamics::FlowType>(read_attr_string(g, "flow"));
   s.Sq = read_attr_double(g, "Sq");
   s.beta = read_attr_double(g, "beta");
   s.squirming = core::parse<dynamics::SquirmingChoice>(read_attr_string(g, "squirming"));
@@ -96,6 +98,7 @@ dynamics::Scene RunFile::scene() const {
   // Absent in run files written before the hydrodynamic models: the paper's pairwise model.
   if (has_attr(g, "hydrodynamics")) s.hydrodynamics = core::parse<hydrodynamics::ModelKind>(read_attr_string(g, "hydrodynamics"));
   if (has_attr(g, "r_lub")) s.r_lub = read_attr_double(g, "r_lub");
+  if (has_attr(g, "ewald_tol")) s.ewald_tol = read_attr_double(g, "ewald_tol");
   return s;
 }
 
