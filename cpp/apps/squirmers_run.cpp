@@ -1,13 +1,16 @@
 // squirmers-run RUN.h5: run or resume a run file prepared by `squirmers run --prepare` (or
 // left by an interrupted `squirmers run`), without Python, with the same engine and frame
-// loop (run::Runner) as the Python driver, so it writes the same numbers.
+// loop (run::Runner) as the Python driver, so it writes the same numbers. --dt DT resumes
+// with the step DT from the restart state, the integrator started afresh (after a stop).
 //
 // Exit status: 0 done, 1 the simulation stopped (overlap, non-finite value), 2 bad input
 // (not a run file, invalid scene, database missing, corrupt or mismatched, unwritable file).
 #include <chrono>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <exception>
+#include <optional>
 #include <stdexcept>
 #include <string>
 
@@ -23,9 +26,9 @@ namespace {
 
 int usage() {
   std::fprintf(stderr,
-               "usage: squirmers-run [--quiet] RUN.h5\n"
+               "usage: squirmers-run [--quiet] [--dt DT] RUN.h5\n"
                "  Runs or resumes the run file RUN.h5 (prepared with `squirmers run SCENE -o RUN.h5"
-               " --prepare`).\n");
+               " --prepare`);\n  --dt DT: resume with the step DT (after a stop).\n");
   return 2;
 }
 
@@ -52,14 +55,15 @@ class Progress {
   clock::time_point start_, last_;
 };
 
-int run_file(const std::string& path, bool quiet) {
+int run_file(const std::string& path, bool quiet, std::optional<double> dt) {
   io::RunFile file(path);
   const std::string resistance = file.database("resistance");
   if (resistance != run::resistance_identity())
     throw std::invalid_argument(path + ": database resistance is '" + resistance +
                                 "' but this build has '" + run::resistance_identity() + "'");
   // The squirmer pair database travels in the run file: no package data is read.
-  const dynamics::Scene scene = file.scene();
+  dynamics::Scene scene = file.scene();
+  if (dt) scene.dt = *dt;
   const dynamics::PairTablePtr table = file.pair_table();
   if (scene.uses_pair_table() && !table)
     throw std::invalid_argument(path + ": scene squirming = pairdb but the run file carries no "
@@ -70,13 +74,19 @@ int run_file(const std::string& path, bool quiet) {
     throw std::invalid_argument(path + ": database squirming_model is '" + model +
                                 "' but the scene and the run file's pair database give '" +
                                 expected + "'");
-  run::Runner runner(scene, file.settings(), table);
+  run::Runner runner(scene, file.settings(), table);  // validates the new dt
   if (const auto r = file.restart()) {
     file.truncate(r->frame + 1);
-    runner.restore(r->checkpoint, r->frame);
+    if (dt) {
+      runner.restore_state(r->checkpoint, r->frame);
+      file.write_restart(runner.simulation().checkpoint(), r->frame);
+    } else {
+      runner.restore(r->checkpoint, r->frame);
+    }
   } else {
     file.truncate(0);
   }
+  if (dt) file.write_dt(*dt);
   const long every = runner.settings().restart_every;
   const double t0 = runner.simulation().state().t;
   Progress progress(runner.settings().t_end, quiet);
@@ -93,17 +103,26 @@ int run_file(const std::string& path, bool quiet) {
 
 int main(int argc, char** argv) {
   bool quiet = false;
+  std::optional<double> dt;
   std::string path;
   for (int i = 1; i < argc; ++i) {
     if (std::strcmp(argv[i], "--quiet") == 0) quiet = true;
-    else if (std::strcmp(argv[i], "-h") == 0 || std::strcmp(argv[i], "--help") == 0) return usage(), 0;
+    else if (std::strcmp(argv[i], "--dt") == 0) {
+      if (i + 1 == argc) return usage();
+      char* end = nullptr;
+      dt = std::strtod(argv[++i], &end);
+      if (end == argv[i] || *end != '\0') {
+        std::fprintf(stderr, "squirmers-run: --dt must be a number, got '%s'\n", argv[i]);
+        return 2;
+      }
+    } else if (std::strcmp(argv[i], "-h") == 0 || std::strcmp(argv[i], "--help") == 0) return usage(), 0;
     else if (path.empty()) path = argv[i];
     else return usage();
   }
   if (path.empty()) return usage();
   run::default_run_threads();
   try {
-    return run_file(path, quiet);
+    return run_file(path, quiet, dt);
   } catch (const core::SimulationError& e) {
     std::fprintf(stderr, "squirmers-run: simulation stopped: %s\n", e.what());
     return 1;

@@ -119,5 +119,12 @@ void bind_run(py::module_& m) {
       .def(
           "restore",
           [](Runner& run, const py::dict& c, long index) { run.restore(checkpoint_from(c), index); },
-          py::arg("checkpoint"), py::arg("index"));
+          py::arg("checkpoint"), py::arg("index"))
+      .def(
+          "restore_state",
+          [](Runner& run, const py::dict& c, long index) {
+            run.restore_state(checkpoint_from(c), index);
+          },
+          py::arg("checkpoint"), py::arg("index"),
+          "restore() with the integrator started afresh (a resume with another dt)");
 }

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <string>
 
+#include "squirmers/core/errors.hpp"
 #include "squirmers/dynamics/initial_state.hpp"
 #include "squirmers/dynamics/random.hpp"
 #include "squirmers/dynamics/simulation.hpp"
@@ -429,9 +430,22 @@ TEST(Guards, FixedStepStopsBeforeOverlapNamingPairGapAndTime) {
   s.dt = 0.007;
   Simulation sim = make(s);
   const std::string msg = message_of([&] { sim.advance(3.0, 1); });
-  EXPECT_NE(msg.find("particles 0 and 1 overlap"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("particles 0 and 1 overlap at t = "), std::string::npos) << msg;
   EXPECT_NE(msg.find("surface gap"), std::string::npos) << msg;
   EXPECT_NE(msg.find("to t = 1.5"), std::string::npos) << msg;  // the step 1.498 → 1.505
+  // The same as an OverlapError: the pair, its gap, and the time of the overlapping state
+  // (a stage of the step: contact at t = 1.5, the step from 1.498).
+  try {
+    make(s).advance(3.0, 1);
+    ADD_FAILURE() << "no overlap";
+  } catch (const core::OverlapError& e) {
+    EXPECT_EQ(e.i, 0);
+    EXPECT_EQ(e.j, 1);
+    EXPECT_LE(e.gap, 0.0);
+    EXPECT_GT(e.time, 1.498);
+    EXPECT_LE(e.time, 1.505 + 1e-12);
+    EXPECT_EQ(std::string(e.what()), msg);
+  }
   // The state is the last accepted one, before contact.
   EXPECT_LT(sim.state().t, 1.5);
   EXPECT_GT(sim.state().t, 1.5 - 0.007);

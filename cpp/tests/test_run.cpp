@@ -144,6 +144,34 @@ TEST(Settings, RejectsBadValuesNamingTheKey) {
   expect_message(s, "restart_every");
 }
 
+TEST(Runner, RestoreStateGoesOnWithAnotherStep) {
+  // A resume with a smaller step (after a stop): the restart state of frame 2 at dt = 0.01,
+  // continued at dt = 0.005 with the integrator started afresh (the AB4 history of the
+  // old step would be wrong for the new one).
+  auto scene = tiny(dynamics::IntegratorType::AB4);
+  run::Runner first(scene, short_run());
+  for (int k = 0; k <= 2; ++k) first.next_frame();
+  const dynamics::Checkpoint c = first.simulation().checkpoint();
+  ASSERT_EQ(c.integrator.vectors.size(), 4u);  // past the start: the memory is in use
+  scene.dt = 0.005;
+  run::Runner second(scene, short_run());
+  const dynamics::IntegratorMemory fresh = second.simulation().checkpoint().integrator;
+  second.restore_state(c, 2);
+  const dynamics::Checkpoint d = second.simulation().checkpoint();
+  EXPECT_TRUE((d.state.x.array() == c.state.x.array()).all());
+  EXPECT_EQ(d.state.t, c.state.t);
+  EXPECT_EQ(d.state.step, c.state.step);
+  EXPECT_EQ(d.min_gap_seen, c.min_gap_seen);
+  EXPECT_EQ(d.factorisation_state, c.factorisation_state);
+  EXPECT_EQ(d.integrator.scalars, fresh.scalars);
+  EXPECT_TRUE(d.integrator.vectors.empty());
+  const run::Frame f = second.next_frame();
+  EXPECT_EQ(f.index, 3);
+  EXPECT_EQ(f.step - c.state.step, 10);  // frame_interval 0.05 in steps of 0.005
+  EXPECT_NEAR(f.t, 0.15, 1e-12);
+  EXPECT_THROW(second.restore_state(c, 2), std::logic_error);  // only before the first frame
+}
+
 TEST(Runner, RestoreRejectsAForeignCheckpoint) {
   run::Runner a(tiny(dynamics::IntegratorType::AB4), short_run());
   a.next_frame();

@@ -10,5 +10,9 @@ from .scene import Scene
 
 __version__ = "0.1.0"
 SimulationError = _core.SimulationError
+#: Two spheres touch or overlap: a SimulationError with the pair (i < j), the surface gap
+#: r/a - 2 and the time of the overlapping state (attributes i, j, gap, time).
+OverlapError = _core.OverlapError
 
-__all__ = ["Scene", "Simulation", "SimulationError", "State", "Trajectory", "__version__"]
+__all__ = ["OverlapError", "Scene", "Simulation", "SimulationError", "State", "Trajectory",
+           "__version__"]

@@ -1,7 +1,8 @@
 """Command line: squirmers <subcommand> (also python -m squirmers). One function each.
 
     squirmers run SCENE.toml -o RUN.h5 [--database PAIRDB.h5]   run a scene into a run file
-    squirmers run --resume RUN.h5           continue an interrupted run
+    squirmers run --resume RUN.h5 [--dt DT] continue an interrupted run (with the step DT:
+                                            after a stop)
     squirmers run SCENE.toml -o RUN.h5 --prepare   write the run file only (for squirmers-run)
     squirmers analyze RUN.h5 [--figures DIR]       summary table (and figures)
     squirmers scan SCAN.toml -o DIR [--workers N | --dask ADDRESS]
@@ -50,6 +51,9 @@ def _run(args: argparse.Namespace) -> int:
     else:
         if not args.scene or not args.output:
             raise ValueError("run needs a scene file and -o RUN.h5 (or --resume RUN.h5)")
+        if args.dt is not None:
+            raise ValueError("run --dt goes with --resume RUN.h5 (a new run takes dt from its "
+                             "scene file)")
         spec = scene_file.load(args.scene)
         if args.database:
             spec.database = args.database
@@ -64,7 +68,7 @@ def _run(args: argparse.Namespace) -> int:
         restart = f.restart()
     t_start = 0.0 if restart is None else float(restart[0]["t"])
     progress = None if args.quiet else driver.Progress(spec.run.t_end, t_start)
-    frames = driver.execute(path, progress=progress)
+    frames = driver.execute(path, progress=progress, dt=args.dt)
     print(f"{path}: {frames} frames, t = 0-{spec.run.t_end:g}")
     return 0
 
@@ -133,6 +137,9 @@ def _parser() -> argparse.ArgumentParser:
     p.add_argument("scene", nargs="?", help="scene file (TOML)")
     p.add_argument("-o", "--output", help="run file to write (HDF5)")
     p.add_argument("--resume", metavar="RUN.h5", help="continue this run file")
+    p.add_argument("--dt", type=float, metavar="DT",
+                   help="with --resume: go on with the step DT from the restart state (after a "
+                        "stop); the run file's scene.dt becomes DT")
     p.add_argument("--force", action="store_true", help="overwrite an existing run file")
     p.add_argument("--prepare", action="store_true",
                    help="only write the run file (then run it with squirmers-run)")

@@ -5,6 +5,7 @@ state as the run goes (crash safety: see squirmers.runfile).
     spec = squirmers.scene_file.load("examples/tiny.toml")
     squirmers.driver.run(spec, "tiny.h5")          # prepare + execute
     squirmers.driver.execute("tiny.h5")            # resume an interrupted run (or finish)
+    squirmers.driver.execute("tiny.h5", dt=1e-4)   # resume a stopped run with a smaller step
 """
 
 from __future__ import annotations
@@ -81,22 +82,26 @@ def _pair_table(f: _rf.RunFile, spec: _sf.RunSpec):
 
 
 def execute(path: str | Path, progress: Optional[ProgressFn] = None,
-            stop_after: Optional[int] = None) -> int:
+            stop_after: Optional[int] = None, dt: Optional[float] = None) -> int:
     """Run the run file at ``path`` from its last restart state (or from the start) to the
     end. ``progress(t, t_end)`` is called after every frame; ``stop_after`` frames (for
-    tests) stops early as if killed after a restart. Returns the number of frames in the file.
+    tests) stops early as if killed after a restart; ``dt``: go on with that step from the
+    restart state, the integrator started afresh (after a stop; the file's scene.dt becomes
+    ``dt``). Returns the number of frames in the file.
     Raises ValueError for a bad file and squirmers.SimulationError when a step fails.
     Eigen runs one thread meanwhile unless OMP_NUM_THREADS is set (run/threads.hpp)."""
     previous = _core.run.default_run_threads()  # one thread unless OMP_NUM_THREADS is set
     try:
-        return _execute(path, progress, stop_after)
+        return _execute(path, progress, stop_after, dt)
     finally:
         _core.run.set_eigen_threads(previous)
 
 
-def _execute(path, progress, stop_after) -> int:
+def _execute(path, progress, stop_after, dt) -> int:
     with _rf.RunFile(path, "r+") as f:
         spec = f.spec
+        if dt is not None:
+            spec.scene.dt = dt
         spec.validate()
         table = _pair_table(f, spec)
         runner = _core.run.Runner(spec.scene.to_core(), spec.run.to_core(), table)
@@ -106,7 +111,15 @@ def _execute(path, progress, stop_after) -> int:
         else:
             checkpoint, frame = restart
             f.truncate(frame + 1)
-            runner.restore(checkpoint, frame)
+            if dt is None:
+                runner.restore(checkpoint, frame)
+            else:
+                # A restart state with the fresh integrator suits either step, so a kill
+                # before the new dt is written leaves a run that goes on with the old one.
+                runner.restore_state(checkpoint, frame)
+                f.write_restart(runner.checkpoint(), frame)
+        if dt is not None:
+            f.write_dt(dt)
         every = spec.run.restart_every
         done = 0
         while not runner.done:

@@ -421,5 +421,11 @@ class RunFile:
         r.attrs.modify("current", np.int64(target))
         self._f.flush()
 
+    def write_dt(self, dt: float) -> None:
+        """The scene's step dt from now on (a resume with another step), flushed. Written
+        after a restart state with the integrator started afresh, which suits either step."""
+        self._f["parameters/scene"].attrs.modify("dt", np.float64(dt))
+        self._f.flush()
+
 
 __all__ = ["ELEMENTS", "FORMAT_VERSION", "RunFile", "create", "database_identity"]

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <string>
 #include <utility>
 
 #include "squirmers/core/errors.hpp"
@@ -18,7 +19,11 @@ void Integrator::eval(const VectorXd& y, double t, VectorXd& f) {
   if (!y.allFinite())
     throw core::SimulationError(core::concat("non-finite position or orientation at t = ", t));
   ++evaluations_;
-  rhs_(y, t, f);
+  try {
+    rhs_(y, t, f);
+  } catch (const core::OverlapError& e) {
+    throw core::OverlapError(e, t, "");  // the time of the overlapping state
+  }
   if (!f.allFinite())
     throw core::SimulationError(core::concat("non-finite velocity at t = ", t));
 }
@@ -34,6 +39,13 @@ void AdamsBashforth4::reset() {
   history_.clear();
   n_ = 0;
 }
+
+namespace {
+std::string stopped(double t, double t_new, double h) {
+  return core::concat("fixed-step AB4 stopped: step from t = ", t, " to t = ", t_new, " (dt = ", h,
+                      ") not taken: ");
+}
+}  // namespace
 
 bool AdamsBashforth4::step(VectorXd& y, double& t, double t_end) {
   // Whole steps only; the 1e-6·dt slack absorbs round-off in t_end − t.
@@ -65,10 +77,10 @@ bool AdamsBashforth4::step(VectorXd& y, double& t, double t_end) {
     }
     project_(y_new);
     eval(y_new, t_new, f_new);  // also the overlap and finiteness check of the new state
+  } catch (const core::OverlapError& e) {
+    throw core::OverlapError(e, e.time, stopped(t, t_new, h));
   } catch (const core::SimulationError& e) {
-    throw core::SimulationError(core::concat("fixed-step AB4 stopped: step from t = ", t,
-                                             " to t = ", t_new, " (dt = ", h,
-                                             ") not taken: ", e.what()));
+    throw core::SimulationError(stopped(t, t_new, h) + e.what());
   }
   y = std::move(y_new);
   t = t_new;

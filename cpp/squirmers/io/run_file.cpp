@@ -282,4 +282,10 @@ void RunFile::write_restart(const dynamics::Checkpoint& c, long frame) {
   if (H5Fflush(file_, H5F_SCOPE_GLOBAL) < 0) throw std::runtime_error(path_ + ": flush failed");
 }
 
+void RunFile::write_dt(double dt) {
+  Handle g = open_group(file_, "parameters/scene");
+  write_attr_double(g, "dt", dt);
+  if (H5Fflush(file_, H5F_SCOPE_GLOBAL) < 0) throw std::runtime_error(path_ + ": flush failed");
+}
+
 }  // namespace squirmers::io

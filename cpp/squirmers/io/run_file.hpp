@@ -43,6 +43,9 @@ class RunFile {
   void truncate(long frames);        // cut every element to `frames` rows
   void append(const run::Frame& f);  // one row in every element present, then flush
   void write_restart(const dynamics::Checkpoint& c, long frame);  // atomic (see above)
+  // The step dt of the scene from now on (a resume with another step), then flush. Written
+  // after a restart state with the integrator started afresh, which suits either step.
+  void write_dt(double dt);
 
  private:
   std::string path_;

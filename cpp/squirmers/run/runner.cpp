@@ -45,6 +45,13 @@ void Runner::restore(const dynamics::Checkpoint& c, long index) {
   next_ = index + 1;
 }
 
+void Runner::restore_state(const dynamics::Checkpoint& c, long index) {
+  if (next_ != 0) throw std::logic_error("Runner::restore_state: only before the first frame");
+  dynamics::Checkpoint fresh = c;
+  fresh.integrator = sim_.checkpoint().integrator;  // valid for any state: nothing stepped yet
+  restore(fresh, index);
+}
+
 Frame Runner::frame(long index, double min_gap) {
   const dynamics::State s = sim_.state();
   const box::Domain& d = sim_.domain();

@@ -51,6 +51,10 @@ class Runner {
   Frame next_frame();
   // Continue after frame `index` from its restart state.
   void restore(const dynamics::Checkpoint& c, long index);
+  // The same from the restart state's positions, orientations and time with the integrator
+  // as this new Runner's, started afresh (its memory belongs to the step dt the run had: a
+  // resume with another dt). Only before the first frame.
+  void restore_state(const dynamics::Checkpoint& c, long index);
 
  private:
   Frame frame(long index, double min_gap);
