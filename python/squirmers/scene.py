@@ -30,6 +30,16 @@ _SQUIRMING = ("pairdb", "solitary")
 _HYDRODYNAMICS = ("pairwise", "stokesian", "lubrication")
 
 
+def _whole(name: str, value: Any) -> int:
+    """``value`` as an int; ValueError naming the key unless it is a whole number."""
+    try:
+        if int(value) == float(value):
+            return int(value)
+    except (TypeError, ValueError, OverflowError):  # NaN, inf, not a number
+        pass
+    raise ValueError(f"{name} must be a whole number, got {value!r}")
+
+
 def _choice(name: str, value: str, allowed: tuple[str, ...]) -> str:
     if value not in allowed:
         raise ValueError(f"{name} must be one of {', '.join(allowed)}; got {value!r}")
@@ -97,7 +107,7 @@ class Scene:
     def to_core(self) -> _core.dynamics.Scene:
         """The validated C++ scene (raises ValueError naming the bad key)."""
         s = _core.dynamics.Scene()
-        s.n = int(self.n)
+        s.n = _whole("n", self.n)
         s.c = float(self.c)
         s.domain = getattr(_core.dynamics.DomainType, _choice("domain", self.domain, _DOMAINS))
         s.Sq = float(self.Sq)
@@ -113,9 +123,10 @@ class Scene:
         s.J_sh = None if self.J_sh is None else float(self.J_sh)
         s.J_sq = None if self.J_sq is None else float(self.J_sq)
         s.alpha2 = float(self.alpha2)
-        if int(self.seed) < 0:
-            raise ValueError(f"seed must be >= 0, got {self.seed}")
-        s.seed = int(self.seed)
+        seed = _whole("seed", self.seed)
+        if seed < 0:
+            raise ValueError(f"seed must be >= 0, got {seed}")
+        s.seed = seed
         s.initial = getattr(_core.dynamics.InitialType, _choice("initial", self.initial, _INITIAL))
         s.initial_min_gap = float(self.initial_min_gap)
         for key in ("positions", "orientations"):

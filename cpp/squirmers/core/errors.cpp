@@ -22,14 +22,15 @@ void require_finite(const char* name, double value) {
     throw std::invalid_argument(concat(name, " must be finite, got ", value));
 }
 
+// The messages of non-finite values name the allowed range too.
 void require_greater(const char* name, double value, double lo) {
-  require_finite(name, value);
+  if (!std::isfinite(value))
+    throw std::invalid_argument(concat(name, " must be finite and > ", lo, ", got ", value));
   if (!(value > lo)) throw std::invalid_argument(concat(name, " must be > ", lo, ", got ", value));
 }
 
 void require_in(const char* name, double value, double lo, double hi) {
-  require_finite(name, value);
-  if (!(value >= lo && value <= hi))
+  if (!(std::isfinite(value) && value >= lo && value <= hi))
     throw std::invalid_argument(concat(name, " must lie in [", lo, ", ", hi, "], got ", value));
 }
 

@@ -12,7 +12,14 @@ using core::require_greater;
 using core::require_in;
 
 namespace {
-void require_nonneg(const char* name, double v) { require_in(name, v, 0.0, 1e300); }
+void require_nonneg(const char* name, double v) {
+  if (!(std::isfinite(v) && v >= 0.0))
+    throw std::invalid_argument(concat(name, " must be finite and >= 0, got ", v));
+}
+
+// The densest packing a simple cubic lattice start realises: spacing L/m > 2 with
+// L = (4πm³/(3c))^(1/3), i.e. c < π/6.
+constexpr double kLatticePacking = M_PI / 6.0;
 
 int cube_root(int n) {
   int m = static_cast<int>(std::lround(std::cbrt(static_cast<double>(n))));
@@ -36,7 +43,8 @@ void Scene::validate() const {
     if (!sheared()) throw std::invalid_argument("G_bh_shear needs a finite Sq (shear units)");
   }
   if (!gravity.allFinite() || !(gravity.norm() > 0.0))
-    throw std::invalid_argument("gravity must be a finite non-zero vector");
+    throw std::invalid_argument(concat("gravity must be a finite non-zero vector, got (",
+                                       gravity.x(), ", ", gravity.y(), ", ", gravity.z(), ")"));
   if (J_sh && J_sq) throw std::invalid_argument("J_sh and J_sq: give at most one");
   if (J_sh) {
     require_nonneg("J_sh", *J_sh);
@@ -50,6 +58,9 @@ void Scene::validate() const {
   require_nonneg("initial_min_gap", initial_min_gap);
   if (initial == InitialType::Lattice && cube_root(n) < 0)
     throw std::invalid_argument(concat("n must be a perfect cube for a lattice start, got ", n));
+  if (initial == InitialType::Lattice && !(c < kLatticePacking))
+    throw std::invalid_argument(concat("c must be < pi/6 = ", kLatticePacking,
+                                       " (simple cubic close packing) for a lattice start, got ", c));
   if (initial == InitialType::Explicit) {
     if (positions.rows() != n)
       throw std::invalid_argument(concat("positions must have shape (n, 3) = (", n, ", 3), got (",
@@ -57,10 +68,16 @@ void Scene::validate() const {
     if (orientations.rows() != n)
       throw std::invalid_argument(concat("orientations must have shape (n, 3) = (", n,
                                          ", 3), got (", orientations.rows(), ", 3)"));
-    if (!positions.allFinite()) throw std::invalid_argument("positions must be finite");
+    for (int i = 0; i < n; ++i)
+      if (!positions.row(i).allFinite())
+        throw std::invalid_argument(concat("positions[", i, "] must be finite, got (",
+                                           positions(i, 0), ", ", positions(i, 1), ", ",
+                                           positions(i, 2), ")"));
     for (int i = 0; i < n; ++i)
       if (!orientations.row(i).allFinite() || !(orientations.row(i).norm() > 0.0))
-        throw std::invalid_argument(concat("orientations[", i, "] must be finite and non-zero"));
+        throw std::invalid_argument(concat("orientations[", i, "] must be finite and non-zero, got (",
+                                           orientations(i, 0), ", ", orientations(i, 1), ", ",
+                                           orientations(i, 2), ")"));
   }
   require_greater("dt", dt, 0.0);
   require_greater("tol", tol, 0.0);

@@ -105,7 +105,10 @@ void Simulation::set_state(box::ConstRefX3 x, box::ConstRefX3 e, double t) {
     throw std::invalid_argument(core::concat("orientations must have shape (", n_,
                                              ", 3), got (", e.rows(), ", 3)"));
   core::require_finite("t", t);
-  if (!x.allFinite()) throw std::invalid_argument("positions must be finite");
+  for (int i = 0; i < n_; ++i)
+    if (!x.row(i).allFinite())
+      throw std::invalid_argument(core::concat("positions[", i, "] must be finite, got (", x(i, 0),
+                                               ", ", x(i, 1), ", ", x(i, 2), ")"));
   for (int i = 0; i < n_; ++i)
     if (!e.row(i).allFinite() || !(e.row(i).norm() > 0.0))
       throw std::invalid_argument(core::concat("orientations[", i, "] must be finite and non-zero"));

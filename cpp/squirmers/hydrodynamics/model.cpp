@@ -11,12 +11,9 @@
 namespace squirmers::hydrodynamics {
 
 void ModelSpec::validate(double max_cutoff) const {
-  if (!(std::isinf(cutoff) && cutoff > 0)) {
-    core::require_greater("cutoff", cutoff, 2.0);
-    if (cutoff > max_cutoff)
-      throw std::invalid_argument(core::concat("cutoff must lie in (2, L/2 = ", max_cutoff,
-                                               "] or be inf, got ", cutoff));
-  }
+  if (!(std::isinf(cutoff) && cutoff > 0) && !(cutoff > 2.0 && cutoff <= max_cutoff))
+    throw std::invalid_argument(core::concat("cutoff must lie in (2, L/2 = ", max_cutoff,
+                                             "] or be inf, got ", cutoff));
   core::require_in("solver_tol", solver_tol, 1e-16, 1e-2);
   core::require_greater("r_lub", r_lub, 2.0);
   core::require_in("ewald_tol", ewald_tol, 1e-11, 1e-2);

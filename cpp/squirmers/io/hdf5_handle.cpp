@@ -36,6 +36,19 @@ Handle& Handle::operator=(Handle&& o) noexcept {
   return *this;
 }
 
+std::string error_detail() {
+  std::string detail;
+  // Walking upwards, entry 0 is where the library detected the error.
+  H5Ewalk2(
+      H5E_DEFAULT, H5E_WALK_UPWARD,
+      [](unsigned n, const H5E_error2_t* e, void* out) -> herr_t {
+        if (n == 0 && e->desc) *static_cast<std::string*>(out) = e->desc;
+        return 0;
+      },
+      &detail);
+  return detail;
+}
+
 bool exists(hid_t loc, const std::string& path) {
   std::string::size_type pos = 0;
   while (true) {

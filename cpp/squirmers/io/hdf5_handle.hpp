@@ -28,6 +28,10 @@ class Handle {
   hid_t id_ = H5I_INVALID_HID;
 };
 
+// The most specific message on HDF5's error stack of this thread (after a failed call:
+// e.g. "truncated file: eof = …"), "" if the stack is empty.
+std::string error_detail();
+
 bool exists(hid_t loc, const std::string& path);        // link path (each level checked)
 bool has_attr(hid_t obj, const std::string& name);
 Handle open_group(hid_t loc, const std::string& path);

@@ -48,7 +48,9 @@ RunFile::RunFile(const std::string& path) : path_(path) {
   if (H5Fis_hdf5(path.c_str()) <= 0)
     throw std::runtime_error(path + ": not a readable HDF5 file (missing, unreadable or corrupt)");
   const hid_t f = H5Fopen(path.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
-  if (f < 0) throw std::runtime_error(path + ": cannot be opened for writing (permissions, or corrupt)");
+  if (f < 0)
+    throw std::runtime_error(path + ": cannot be opened for writing (permissions, or corrupt): " +
+                             error_detail());
   file_ = Handle(f, "opening " + path);
   if (!has_attr(file_, "squirmers_run_file"))
     throw std::runtime_error(path + ": not a squirmers run file (no squirmers_run_file attribute)");
