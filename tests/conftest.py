@@ -89,13 +89,4 @@ def executable():
     return None
 
 
-def frames_on_disk(path):
-    """Frames already written by a running writer (no file lock: it holds one)."""
-    try:
-        with h5py.File(path, "r", locking=False) as f:
-            return f["particles/all/position/value"].shape[0]
-    except (OSError, KeyError):
-        return 0
-
-
-__all__ = ["assert_same_trajectory", "executable", "frames_on_disk", "np", "tiny_text"]
+__all__ = ["assert_same_trajectory", "executable", "np", "tiny_text"]

@@ -6,12 +6,11 @@ import os
 import signal
 import subprocess
 import sys
-import time
 
 import h5py
 import numpy as np
 import pytest
-from conftest import assert_same_trajectory, executable, frames_on_disk, tiny_text
+from conftest import assert_same_trajectory, executable, tiny_text
 from pairdb_oracle import content_hash
 
 from squirmers import driver, runfile, scene_file
@@ -98,34 +97,30 @@ def test_interrupted_and_resumed_python_run_is_bit_for_bit(tmp_path):
     assert_same_trajectory(ref, cut)
 
 
-def _kill_midway(cmd, path):
-    """Start cmd, SIGKILL it once the file shows a few frames (but not all), return."""
-    proc = subprocess.Popen(cmd, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
-    deadline = time.monotonic() + 120
-    while frames_on_disk(path) < 3 and time.monotonic() < deadline and proc.poll() is None:
-        time.sleep(0.005)
-    proc.send_signal(signal.SIGKILL)
-    proc.wait()
-    return proc.returncode
+# The frame at which the SIGKILL tests kill the writer: the driver kills itself once frame
+# KILL_AT is appended and before its restart state is written (SQUIRMERS_TEST_KILL_AT_FRAME),
+# so the file holds frames 0..KILL_AT and the restart state of frame KILL_AT - 1: the resume
+# must cut the frame without a restart state and recompute it.
+KILL_AT = 5
 
 
-# Long enough that a kill lands midway: 151 frames of a tiny scene (frame writes dominate).
-LONG = {"t_end": 3.0, "average_from": 1.0}
+def _killed_at_frame(cmd, path):
+    """Run cmd, which kills itself after appending frame KILL_AT; check what it left."""
+    env = {**os.environ, "SQUIRMERS_TEST_KILL_AT_FRAME": str(KILL_AT)}
+    r = subprocess.run(cmd, env=env, capture_output=True, text=True)
+    assert r.returncode == -signal.SIGKILL, r.stderr
+    with runfile.RunFile(path) as f:  # readable after the kill
+        assert f.frames == KILL_AT + 1
+        assert f.restart()[1] == KILL_AT - 1
+        assert f.pair_table() is not None  # a pair-database scene
 
 
 def test_sigkilled_python_run_resumes_bit_for_bit(tmp_path):
     ref, cut = tmp_path / "ref.h5", tmp_path / "cut.h5"
-    driver.run(tiny(**LONG), ref)
-    driver.prepare(tiny(**LONG), cut)
-    rc = _kill_midway([sys.executable, "-m", "squirmers", "run", "-q", "--resume", str(cut)],
-                      cut)
-    assert rc == -signal.SIGKILL
-    with runfile.RunFile(cut) as f:  # readable after the kill
-        killed_at = f.frames
-        restart = f.restart()
-        assert f.pair_table() is not None  # a pair-database scene
-    assert restart is not None and 0 < killed_at < 151
-    assert driver.execute(cut) == 151
+    driver.run(tiny(), ref)
+    driver.prepare(tiny(), cut)
+    _killed_at_frame([sys.executable, "-m", "squirmers", "run", "-q", "--resume", str(cut)], cut)
+    assert driver.execute(cut) == 11
     assert_same_trajectory(ref, cut)
 
 
@@ -220,13 +215,9 @@ def test_run_files_from_before_the_rename_resume(tmp_path):
 @needs_exe
 def test_sigkilled_executable_resumes_bit_for_bit(tmp_path):
     ref, cut = tmp_path / "ref.h5", tmp_path / "cut.h5"
-    driver.run(tiny(**LONG), ref)
-    driver.prepare(tiny(**LONG), cut)
-    rc = _kill_midway([executable(), "--quiet", str(cut)], cut)
-    assert rc == -signal.SIGKILL
-    with runfile.RunFile(cut) as f:
-        assert 0 < f.frames < 151
-        assert f.pair_table() is not None  # a pair-database scene
+    driver.run(tiny(), ref)
+    driver.prepare(tiny(), cut)
+    _killed_at_frame([executable(), "--quiet", str(cut)], cut)
     r = subprocess.run([executable(), "--quiet", str(cut)], capture_output=True, text=True)
     assert r.returncode == 0, r.stderr
     assert_same_trajectory(ref, cut)

@@ -3,9 +3,13 @@
 // loop (run::Runner) as the Python driver, so it writes the same numbers. --dt DT resumes
 // with the step DT from the restart state, the integrator started afresh (after a stop).
 //
+// Tests only: SQUIRMERS_TEST_KILL_AT_FRAME=k makes the run SIGKILL itself once frame k is
+// appended, before its restart state is written (tests/test_runfile.py).
+//
 // Exit status: 0 done, 1 the simulation stopped (overlap, non-finite value), 2 bad input
 // (not a run file, invalid scene, database missing, corrupt or mismatched, unwritable file).
 #include <chrono>
+#include <csignal>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -55,6 +59,18 @@ class Progress {
   clock::time_point start_, last_;
 };
 
+// The frame after whose append the run kills itself (tests), or -1.
+long kill_frame() {
+  const char* v = std::getenv("SQUIRMERS_TEST_KILL_AT_FRAME");
+  if (!v) return -1;
+  char* end = nullptr;
+  const long k = std::strtol(v, &end, 10);
+  if (end == v || *end != '\0')
+    throw std::invalid_argument(std::string("SQUIRMERS_TEST_KILL_AT_FRAME must be a frame index, got '") +
+                                v + "'");
+  return k;
+}
+
 int run_file(const std::string& path, bool quiet, std::optional<double> dt) {
   io::RunFile file(path);
   const std::string resistance = file.database("resistance");
@@ -87,12 +103,14 @@ int run_file(const std::string& path, bool quiet, std::optional<double> dt) {
     file.truncate(0);
   }
   if (dt) file.write_dt(*dt);
+  const long kill_at = kill_frame();
   const long every = runner.settings().restart_every;
   const double t0 = runner.simulation().state().t;
   Progress progress(runner.settings().t_end, quiet);
   while (!runner.done()) {
     const run::Frame f = runner.next_frame();
     file.append(f);
+    if (f.index == kill_at) std::raise(SIGKILL);
     if (f.index % every == 0 || runner.done()) file.write_restart(runner.simulation().checkpoint(), f.index);
     progress.update(f.t, t0, runner.done());
   }

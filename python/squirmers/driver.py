@@ -6,10 +6,15 @@ state as the run goes (crash safety: see squirmers.runfile).
     squirmers.driver.run(spec, "tiny.h5")          # prepare + execute
     squirmers.driver.execute("tiny.h5")            # resume an interrupted run (or finish)
     squirmers.driver.execute("tiny.h5", dt=1e-4)   # resume a stopped run with a smaller step
+
+Tests only: SQUIRMERS_TEST_KILL_AT_FRAME=k makes the run SIGKILL itself once frame k is
+appended, before its restart state is written (tests/test_runfile.py; squirmers-run the same).
 """
 
 from __future__ import annotations
 
+import os
+import signal
 import sys
 import time
 from pathlib import Path
@@ -97,7 +102,20 @@ def execute(path: str | Path, progress: Optional[ProgressFn] = None,
         _core.run.set_eigen_threads(previous)
 
 
+def _kill_frame() -> int:
+    """The frame after whose append the run kills itself (SQUIRMERS_TEST_KILL_AT_FRAME), or -1."""
+    value = os.environ.get("SQUIRMERS_TEST_KILL_AT_FRAME")
+    if value is None:
+        return -1
+    try:
+        return int(value)
+    except ValueError:
+        raise ValueError(f"SQUIRMERS_TEST_KILL_AT_FRAME must be a frame index, got {value!r}") \
+            from None
+
+
 def _execute(path, progress, stop_after, dt) -> int:
+    kill_at = _kill_frame()
     with _rf.RunFile(path, "r+") as f:
         spec = f.spec
         if dt is not None:
@@ -125,6 +143,8 @@ def _execute(path, progress, stop_after, dt) -> int:
         while not runner.done:
             frame = runner.next_frame()
             f.append(frame)
+            if frame["index"] == kill_at:
+                os.kill(os.getpid(), signal.SIGKILL)
             if frame["index"] % every == 0 or runner.done:
                 f.write_restart(runner.checkpoint(), frame["index"])
             if progress is not None:
