@@ -73,23 +73,42 @@ def test_pair_equals_direct_two_squirmer_solve_at_nodes(coarse_db, k, tol):
     assert err < tol
 
 
+@pytest.mark.validation  # one level-6 pair solve: 40 s wall on the shared 2-core machine
 def test_pair_off_node_near_contact_against_shipped_file(shipped):
-    # eps = 0.03 lies between two nodes of the shipped grid; the direct solve uses the
-    # shipped level. Two errors remain: (i) interpolation, bounded by the interpolation
-    # study (benchmarks/pairdb_accuracy.py): the spline through every other node misses the
-    # skipped ones in 0.01 ... 0.075 by `halved` (relative), and a cubic spline's error
-    # scales as h^4, so the full grid is 16x better; (ii) the mesh's departure
-    # from rotational symmetry about d (see above): level-6 two-sphere error ≤ 2.6e-4 at
-    # eps = 0.05, x 3 for squirming problems near contact.
-    acc = json.loads(RESULTS.read_text())
-    tol = acc["interpolation_halved_near_rel"] / 16 + 3 * 2.6e-4
-    assert tol <= 1e-3  # the accuracy the database states
+    # eps = 0.03, between the grid nodes 0.0231 and 0.0305, with random d, e1, e2: a direct
+    # level-6 solve (the shipped file's BEM level) of both squirmers at once. Its own error
+    # D: the level-6 BEM's departure from the shipped values at those two nodes (the file's
+    # bem_values), at most 3.55e-4 there (XS1_2 at 0.023; the level-6 error falls with eps).
+    level = int(shipped.attrs["level"])
+    nodes = np.searchsorted(shipped.data["bem_eps"], 0.03) + np.array([-1, 0])
+    bem_eps, bem_values = shipped.data["bem_eps"], shipped.data["bem_values"]
+    ref = shipped.functions(2.0 + bem_eps[nodes])
+    ref = np.stack([ref[n] for n in pairdb.NAMES], axis=1)
+    D = np.max(np.abs(bem_values[nodes] - ref) / np.maximum(np.abs(ref), 1.0))
     rng = np.random.default_rng(7)
     d, e1, e2 = _random_unit(rng), _random_unit(rng), _random_unit(rng)
-    level = int(shipped.attrs["level"])
     pair, res = _direct(2.03, level, d, e1, e2, 1.0, -1.5)
+    # (i) Superposition and reduction, level for level: the pair from the 22 functions of
+    # the file's own level-6 solves (splined between the nodes) against the direct level-6
+    # solve. What is left is the mesh's departure from rotational symmetry about d, which the
+    # reduction assumes: of the order of the level's discretisation error, so D bounds it
+    # (measured 4.2e-5). Negative control: the two orientations swapped (a wrong index of
+    # the second squirmer) misses by far more.
+    level6 = _core.pairdb.PairTable.from_nodes(np.ascontiguousarray(bem_eps),
+                                               np.ascontiguousarray(bem_values))
+    symmetry = _compare(level6, pair, res, e1, e2, 1.0, -1.5)
+    swapped = _compare(level6, pair, res, e2, e1, 1.0, -1.5)
+    assert symmetry < D
+    assert swapped > 10 * D
+    # (ii) The shipped table: shipped - direct = (shipped - level-6 functions) + (i), the first
+    # at most the stated accuracy of the table A (docs/pairdb.md: 2e-4 for X, 1e-4 for Y;
+    # the moments mix both) plus the level-6 error D.
+    A = 2e-4
     err = _compare(shipped, pair, res, e1, e2, 1.0, -1.5)
-    print(f"pair vs direct level-{level} solve at eps = 0.03: {err:.2e} (tolerance {tol:.2e})")
+    tol = A + D + symmetry
+    print(f"pair vs direct level-{level} solve at eps = 0.03: {err:.2e} (tolerance {tol:.2e}: "
+          f"table {A:.1e} + level-6 error {D:.2e} + symmetry {symmetry:.2e}); swapped "
+          f"orientations {swapped:.2e}")
     assert err < tol
 
 
