@@ -2,7 +2,8 @@
 
 Step 1 (slow) computes, for each separation s and level, the 22 functions with the
 default grading, with the assembly/factorisation seconds, and stores them in
-results/bem_two_sphere_raw.json (kept between runs; existing entries are reused).
+results/bem_two_sphere_raw.json (kept between runs; existing entries are reused; "machine"
+names where they were computed).
 Step 2 tabulates the relative error of each function (absolute error where |value| < 1e-2)
 against the reference into results/bem_two_sphere.txt: resistance.md §5 tables for
 s = 2.5, 3, 4, 6; the exact evaluator squirmers.resistance.scalars(s, exact=True) for
@@ -54,6 +55,13 @@ def key(s, level):
     return f"{s:.4f}/{level}"
 
 
+def machine():
+    cpu = subprocess.run(["lscpu"], capture_output=True, text=True).stdout
+    model = next((ln.split(":", 1)[1].strip() for ln in cpu.splitlines()
+                  if "Model name" in ln), "?")
+    return f"{platform.machine()}, {os.cpu_count()} cores, {model}"
+
+
 def compute():
     raw = json.loads(RAW.read_text()) if RAW.exists() else {}
     for level in LEVELS:
@@ -61,6 +69,7 @@ def compute():
             k = key(s, level)
             if k in raw:
                 continue
+            raw.setdefault("machine", machine())
             t0 = time.perf_counter()
             p = bem.TwoSpheres(s, level=level, grading=None if level >= bem.required_level(s - 2)
                                else bem.default_grading(s - 2))
@@ -85,12 +94,10 @@ def reference(s):
 
 
 def tabulate(raw):
-    cpu = subprocess.run(["lscpu"], capture_output=True, text=True).stdout
-    model = next((ln.split(":", 1)[1].strip() for ln in cpu.splitlines()
-                  if "Model name" in ln), "?")
     out = [
         "# BEM two-sphere resistance functions (benchmarks/bem_two_sphere.py)",
-        f"# machine: {platform.machine()}, {os.cpu_count()} cores, {model}",
+        f"# BEM values and seconds computed on: {raw.get('machine', '?')} "
+        "(results/bem_two_sphere_raw.json); references evaluated when tabulated",
         "# err = relative error (BEM - ref)/ref where |ref| >= 1e-2, else absolute error "
         "(marked a); default grading per gap",
         "# worst = max relative error over the functions with |ref| >= 1e-2",

@@ -19,10 +19,10 @@ int required_level(double gap) {
   core::require_in("gap", gap, kMinGap * (1.0 - 1e-9), 1e300);
   // Measured worst relative error of the 22 functions (those above 1e-2) against the
   // exact values, benchmarks/results/bem_two_sphere.txt:
-  //   ε ≥ 0.1: level 4 ≤ 1.2e-4;  ε = 0.05: level 4 2.0e-3, level 5 8.3e-4, level 6 3.9e-4;
-  //   ε = 0.01: level 5 1.1e-3 (YH11), level 6 9.2e-5 (YH11; YM12's reference is itself
-  //   uncertain by 1.8e-3). Below ε = 0.01 the target is not measured against exact values;
-  //   level 8 is required there (Stimson–Jeffery and self-convergence, docs/bem.md).
+  //   ε ≥ 0.1: level 4 ≤ 1.2e-4;  ε = 0.05: level 4 2.0e-3, level 5 8.5e-4, level 6 4.2e-4;
+  //   ε = 0.01: level 5 5.4e-4, level 6 2.7e-4 (YH11 both). Below ε = 0.01 the target is
+  //   not measured against exact values; level 8 is required there (Stimson–Jeffery and
+  //   self-convergence, docs/bem.md).
   // The factor (1 + 1e-9) keeps s = 2.01 (gap 0.00999999999999979 in binary) in its band.
   const double g = gap * (1.0 + 1e-9);
   if (g >= 0.1) return 4;
