@@ -12,7 +12,8 @@
 namespace squirmers::hydrodynamics {
 
 void ModelSpec::validate(double max_cutoff) const {
-  if (!(std::isinf(cutoff) && cutoff > 0) && !(cutoff > 2.0 && cutoff <= max_cutoff))
+  // max_cutoff NaN: L unknown here (make_model), so only cutoff > 2 is checked; a NaN cutoff fails.
+  if (!(std::isinf(cutoff) && cutoff > 0) && !(cutoff > 2.0 && !(cutoff > max_cutoff)))
     throw std::invalid_argument(core::concat("cutoff must lie in (2, L/2 = ", max_cutoff,
                                              "] or be inf, got ", cutoff));
   core::require_in("solver_tol", solver_tol, 1e-16, 1e-2);
