@@ -17,6 +17,15 @@ endif()
 option(SQUIRMERS_PYTHON "Build the pybind11 module squirmers._core" ${_squirmers_python_default})
 option(SQUIRMERS_TESTS "Build the C++ tests (GoogleTest) and register them with CTest" OFF)
 
+# Sanitizers for the C++ tests (issue 16): e.g. -DSQUIRMERS_SANITIZE=address,undefined with
+# -DCMAKE_BUILD_TYPE=RelWithDebInfo; every target, the tests included, is instrumented and a
+# UBSan finding aborts the test (tests/sanitize).
+set(SQUIRMERS_SANITIZE "" CACHE STRING "Comma-separated -fsanitize= list for every target (empty: none)")
+if(SQUIRMERS_SANITIZE)
+  add_compile_options(-fsanitize=${SQUIRMERS_SANITIZE} -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=${SQUIRMERS_SANITIZE})
+endif()
+
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/extern)
 include(FindDependencies)
 
