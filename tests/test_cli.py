@@ -160,3 +160,31 @@ def test_overlapping_explicit_start_is_a_value_error(tmp_path, capsys):
                            orientations=[[1.0, 0.0, 0.0], [0.0, 1.0, 0.0]]))
     rc, _, err = run_cli(capsys, "run", p, "-o", tmp_path / "r.h5")
     assert rc == 2 and "overlap" in err
+
+
+def test_threads_do_not_change_the_run(tmp_path):
+    """docs/runfile.md "Threads": the same run with OMP_NUM_THREADS = 1 and 2 is the same file
+    bit for bit (Eigen's threaded kernels split work, never a reduction, in the solves it
+    threads). N = 64 (a 384 x 384 LU, large enough for Eigen to thread its products), pair
+    database, 20 steps. Control: a different seed differs."""
+    import os
+    import subprocess
+    import sys
+
+    text = tiny_text(t_end=0.02, average_from=0.0, n=64).replace("frame_interval = 0.02",
+                                                                  "frame_interval = 0.01")
+    scene = tmp_path / "s.toml"
+    scene.write_text(text)
+    paths = {}
+    for threads in ("1", "2"):
+        paths[threads] = tmp_path / f"t{threads}.h5"
+        env = {**os.environ, "OMP_NUM_THREADS": threads}
+        r = subprocess.run([sys.executable, "-m", "squirmers", "run", "-q", str(scene), "-o",
+                            str(paths[threads])], env=env, capture_output=True, text=True)
+        assert r.returncode == 0, r.stderr
+    assert_same_trajectory(paths["1"], paths["2"])
+    other = tmp_path / "other.h5"
+    scene.write_text(text.replace("seed = 3", "seed = 4"))
+    assert cli.main(["run", "-q", str(scene), "-o", str(other)]) == 0
+    with pytest.raises(AssertionError):
+        assert_same_trajectory(paths["1"], other)

@@ -100,6 +100,41 @@ TEST(Physics, EveryPairResistanceIsIndefiniteAndSolvedByLU) {
   EXPECT_LT((u - u_ref).norm(), 1e-8 * u_ref.norm());
 }
 
+TEST(Physics, EveryPairResistanceHasExactlyThreeNegativeEigenvalues) {
+  // docs/stress.md: with every minimum-image pair, the pairwise-additive R of 64 spheres has
+  // exactly three negative eigenvalues, the collective translations (their overlap with a
+  // uniform translation ≥ 0.75, benchmarks/results/r_collective_modes.txt), from c = 0.001
+  // to 0.3, on the lattice and in random sequential addition. Eigenvalues are counted
+  // against 1e-9 |R| (rounding of the eigensolver ~ 1e-13 |R|; the smallest is ≤ −1 × 6π).
+  // Control: the same configurations with a 3a cutoff have none at c ≤ 0.1 (at 0.3 they have
+  // 3 and 7: clusters inside the cutoff, docs/stress.md).
+  const int n = 64;
+  for (double conc : {0.01, 0.1, 0.3}) {
+    const double L = std::cbrt(4 * M_PI * n / (3 * conc));
+    for (int kind = 0; kind < 2; ++kind) {
+      const Configuration c = kind == 0 ? dynamics::lattice_configuration(n, L, 1)
+                                        : dynamics::random_configuration(n, L, true, 0.0, 1);
+      for (double cutoff : {box::kNoCutoff, 3.0}) {
+        if (!std::isinf(cutoff) && conc > 0.1) continue;  // at c = 0.3 a 3a cutoff is indefinite too
+        const Eigen::MatrixXd R = assembled_R(c, L, cutoff);
+        const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(R);
+        const double floor = 1e-9 * R.cwiseAbs().maxCoeff();
+        int negative = 0;
+        double overlap = 0.0;
+        for (int k = 0; k < 6 * n; ++k) {
+          if (eig.eigenvalues()(k) >= -floor) continue;
+          ++negative;
+          Eigen::Vector3d t = Eigen::Vector3d::Zero();  // the mode's mean translation
+          for (int i = 0; i < n; ++i) t += eig.eigenvectors().col(k).segment<3>(6 * i);
+          overlap = std::max(overlap, t.norm() / std::sqrt(double(n)));
+        }
+        EXPECT_EQ(negative, std::isinf(cutoff) ? 3 : 0) << "c = " << conc << (kind ? " RSA" : " lattice");
+        if (std::isinf(cutoff)) EXPECT_GT(overlap, 0.75) << "c = " << conc;
+      }
+    }
+  }
+}
+
 namespace {
 void batchelor_green(double s, double& A, double& B) {
   const auto f = hydrodynamics::default_resistance()(s);
