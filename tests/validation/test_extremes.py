@@ -102,7 +102,7 @@ def test_large_sq_tends_to_the_still_fluid_run(tmp_path):
     < 1e-6), and the rest differs only through that displacement's effect on the squirming
     interactions (measured 2.6e-4): bound 1e-3 after removing the drift. Stress rescaled by
     B1 (mu a^3 gamma-dot -> mu a^3 B1): the shear's own share H_shear / (B1 H) ~ 10/(150 *
-    11) plus the same coupling: bound 5 % (measured 0.9 %). Control: the still run one frame
+    11) plus the same coupling: bound 5 % (measured 0.9 % in H_xy). Control: the still run one frame
     early (B1 t = 0.27, 10 % off in time) misses the positions by more than 1e-2."""
     b1 = 1.5 * 100.0
     _, fast = _run(tmp_path, "sq100", 0.002, frame=2e-4, Sq=100.0, dt=1e-5, J_sq=0.01)
