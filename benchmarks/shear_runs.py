@@ -40,11 +40,11 @@ def machine() -> str:
 
 
 def run_one(scene: squirmers.Scene, t_end: float, sample_every: int, state_every: int,
-            chunk: float = 5.0, pair_database=None):
+            chunk: float = 5.0, database=None):
     """The run in chunks of ``chunk`` time units, so that a failed step keeps the samples
     before it. Returns (record, wall seconds, failure message or '')."""
     t0 = time.time()
-    rh = Rheometer(scene, pair_database)
+    rh = Rheometer(scene, database)
     parts, failure = [], ""
     t = 0.0
     while t < t_end - 1e-9:
@@ -125,7 +125,7 @@ def main() -> None:
             rec, wall, failure = RheologyRecord.load(saved), math.nan, ""
         else:
             rec, wall, failure = run_one(scene, args.t_end, args.sample_every,
-                                         args.state_every, pair_database=db)
+                                         args.state_every, database=db)
         if failure:
             lines.append(f"\n## seed {seed}: STOPPED at t = {rec.t[-1]:.3f}: {failure}")
         rec.save(saved)

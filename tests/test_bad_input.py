@@ -86,7 +86,8 @@ def test_non_finite_keys_of_a_python_scene(key, value):
 
 def test_inf_where_it_has_a_meaning_is_accepted():
     # Negative control of the cases above: the same route takes inf where it is allowed.
-    assert scene_file.loads(tiny_text(Sq=math.inf)).scene.J_sq == 1e-2
+    assert scene_file.loads(tiny_text(Sq=math.inf)).scene.to_core().alpha1 == pytest.approx(
+        2 / 3 * 1e-2, rel=1e-15)  # the baseline J_sq = 1e-2
     assert scene_file.loads(tiny_text(cutoff=math.inf)).scene.cutoff == math.inf
 
 

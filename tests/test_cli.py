@@ -123,7 +123,9 @@ def test_database_option_copies_that_database_into_the_run_file(tiny_scene, tmp_
 
 def test_bad_paths_and_run_files(tiny_scene, tmp_path, capsys):
     rc, _, err = run_cli(capsys, "run", tmp_path / "none.toml", "-o", tmp_path / "r.h5")
-    assert rc == 2 and "cannot read scene file" in err
+    assert rc == 2 and "scene file" in err and "none.toml does not exist" in err
+    rc, _, err = run_cli(capsys, "run", "--resume", tmp_path / "none.h5")
+    assert rc == 2 and "run file" in err and "none.h5 does not exist" in err
     rc, _, err = run_cli(capsys, "run", tiny_scene(), "-o", tmp_path / "no" / "dir" / "r.h5")
     assert rc == 2 and "cannot create run file" in err
     foreign = tmp_path / "foreign.h5"

@@ -1,13 +1,15 @@
 """dynamics: the Python scene and Simulation over the C++ engine (single-body exact
 motions; the multi-body physics is tested in C++ and in test_dynamics_pairs.py)."""
 
+import dataclasses
 import math
 
 import numpy as np
 import pytest
 
 import squirmers
-from squirmers import Scene, Simulation
+from squirmers import Scene, Simulation, scene_file
+from squirmers.scene import FIELDS
 
 
 def one_body(Sq, x0, e0, **kw):
@@ -20,11 +22,35 @@ def test_scene_validation_names_the_key():
     with pytest.raises(ValueError, match="integrator must be one of"):
         Scene(integrator="euler").validate()
     with pytest.raises(ValueError, match="G_bh needs Sq > 0"):
-        Scene(G_bh=3.0).validate()
+        Scene(Sq=0.0, G_bh=3.0).validate()
     with pytest.raises(ValueError, match="unknown scene keys: foo"):
         Scene.from_dict({"foo": 1})
     Scene().validate()
     assert Scene().side == pytest.approx(13.89, abs=0.005)  # model.md §1
+
+
+def test_a_default_scene_is_the_papers_baseline_and_the_empty_scene_file():
+    # Ishikawa & Pedley 2007 §3: N = 64, c = 0.1, Sq = 1, beta = 5, J_sh = 1e-2, alpha2 = 1000.
+    s = Scene()
+    assert (s.n, s.c, s.Sq, s.beta, s.alpha2) == (64, 0.1, 1.0, 5.0, 1000.0)
+    assert s.to_core().alpha1 == 1e-2  # neither J given: the baseline repulsion
+    assert s == scene_file.loads("").scene
+    # Equality is by meaning: the baseline written out is the same scene; no repulsion is not
+    # (the control).
+    assert s == Scene(J_sh=1e-2)
+    assert s != Scene(J_sh=0.0)
+    assert Scene(Sq=math.inf) == Scene(Sq=math.inf, J_sq=1e-2)
+    # Every field, default and doc comes from the engine's table.
+    assert [f.name for f in dataclasses.fields(Scene)] == [f["name"] for f in FIELDS]
+    assert all(f["name"] in Scene.__doc__ and f["doc"] in Scene.__doc__ for f in FIELDS)
+
+
+def test_an_engine_keeps_its_own_copy_of_the_scene():
+    scene = Scene(n=8, Sq=0.0)
+    sim = Simulation(scene)
+    scene.n = 27
+    sim.scene.c = 0.3
+    assert sim.scene.n == 8 and sim.scene.c == 0.1 and sim.state.positions.shape == (8, 3)
 
 
 def test_solitary_squirmer_swims_at_two_thirds_B1():

@@ -40,5 +40,6 @@ def test_baseline_example_is_the_default():
     assert base == default
     s = base.scene
     # The paper's baseline (§3.1): N = 64, c = 0.1, Sq = 1, beta = 5, J_sh = 1e-2, alpha2 = 1e3.
-    assert (s.n, s.c, s.Sq, s.beta, s.J_sh, s.alpha2) == (64, 0.1, 1.0, 5.0, 1e-2, 1000.0)
+    assert (s.n, s.c, s.Sq, s.beta, s.to_core().alpha1, s.alpha2) == (64, 0.1, 1.0, 5.0, 1e-2,
+                                                                       1000.0)
     assert (base.run.t_end, base.run.average_from) == (100.0, 20.0)

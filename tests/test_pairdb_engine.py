@@ -20,8 +20,8 @@ E = E / np.linalg.norm(E, axis=1, keepdims=True)
 def pair_scene(x=X, **kw):
     # Still fluid, unbounded, no gravity, no repulsion: the force balance's right-hand side
     # is F_sq alone.
-    return squirmers.Scene(n=2, domain="unbounded", Sq=math.inf, beta=5.0, initial="explicit",
-                           positions=x, orientations=E, **kw)
+    return squirmers.Scene(n=2, domain="unbounded", Sq=math.inf, beta=5.0, J_sq=0.0,
+                           initial="explicit", positions=x, orientations=E, **kw)
 
 
 @pytest.mark.parametrize("gap", [0.005, 0.03, 0.4, 2.3, 11.0])  # below, in, beyond the grid

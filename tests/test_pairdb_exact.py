@@ -127,8 +127,8 @@ def test_free_squirmers_on_an_axis_engine_against_exact(shipped, old_table, gap,
     x = np.array([[0.3, -0.1, 0.2], [0.3, -0.1, 0.2]])
     x[1] += (2.0 + gap) * d
     e = np.array([o1 * d, -o2 * d])  # d_2 = -d
-    sc = squirmers.Scene(n=2, domain="unbounded", Sq=math.inf, beta=beta, initial="explicit",
-                         positions=x, orientations=e)
+    sc = squirmers.Scene(n=2, domain="unbounded", Sq=math.inf, beta=beta, J_sq=0.0,  # no repulsion
+                         initial="explicit", positions=x, orientations=e)
     r = np.linalg.norm(x[1] - x[0])
     gap_used = r - 2.0  # what the engine sees (x1 + (2 + gap) d rounds gap by ≤ 4e-16)
     exact = np.array(bispherical.free_axial_velocities(gap_used, (1.0, beta, o1),

@@ -258,14 +258,17 @@ def test_scene_file_round_trip_keeps_every_field():
     spec = tiny(G_bh=10.0, gravity=[0.0, -1.0, 0.0], integrator="dopri5", tol=1e-7)
     assert scene_file.loads(scene_file.dumps(spec)) == spec
     still = scene_file.loads("[scene]\nSq = inf\n")
-    assert still.scene.J_sq == 1e-2 and still.scene.J_sh is None
+    # Neither J given: the baseline on the squirming scale, written out as J_sq (alpha1 =
+    # (2/3) B1 J_sq, B1 = 1); the shear-scale key would be refused in still fluid.
+    assert still.scene.to_core().alpha1 == pytest.approx(2 / 3 * 1e-2, rel=1e-15)
+    assert "J_sq = 0.01" in scene_file.dumps(still) and "J_sh" not in scene_file.dumps(still)
     off = scene_file.loads("[scene]\nJ_sh = 0.0\n")
     assert scene_file.loads(scene_file.dumps(off)) == off
 
 
 def test_bad_run_files_are_named(tmp_path):
     missing = tmp_path / "missing.h5"
-    with pytest.raises(ValueError, match="does not exist"):
+    with pytest.raises(FileNotFoundError, match="does not exist"):
         runfile.RunFile(missing)
     corrupt = tmp_path / "corrupt.h5"
     corrupt.write_bytes(os.urandom(300))
@@ -293,7 +296,7 @@ def test_bad_run_files_are_named(tmp_path):
         f["parameters/database"].attrs["resistance"] = "table near_pieces=1"
     with pytest.raises(ValueError, match="database resistance is 'table near_pieces=1'"):
         driver.execute(other_db)
-    with pytest.raises(ValueError, match="exists: resume it"):
+    with pytest.raises(FileExistsError, match="exists: resume it"):
         driver.prepare(tiny(), other_db)
     with pytest.raises(ValueError, match="cannot create run file"):
         driver.prepare(tiny(), tmp_path / "no" / "such" / "dir" / "run.h5")

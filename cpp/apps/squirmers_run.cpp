@@ -1,17 +1,12 @@
 // squirmers-run RUN.h5: run or resume a run file prepared by `squirmers run --prepare` (or
 // left by an interrupted `squirmers run`), without Python, with the same engine and frame
-// loop (run::Runner) as the Python driver, so it writes the same numbers. --dt DT resumes
+// loop (run::drive) as the Python driver, so it writes the same numbers. --dt DT resumes
 // with the step DT from the restart state, the integrator started afresh (after a stop).
-//
-// Tests only: SQUIRMERS_TEST_KILL_AT_FRAME=k makes the run SIGKILL itself once frame k is
-// appended, before its restart state is written (tests/test_runfile.py).
+// (SQUIRMERS_TEST_KILL_AT_FRAME: see run/drive.hpp.)
 //
 // Exit status: 0 done, 1 the simulation stopped (overlap, non-finite value), 2 bad input
 // (not a run file, invalid scene, database missing, corrupt or mismatched, unwritable file).
-#include <chrono>
-#include <csignal>
 #include <cstdio>
-#include <cstdlib>
 #include <cstring>
 #include <exception>
 #include <optional>
@@ -20,8 +15,8 @@
 
 #include "squirmers/core/errors.hpp"
 #include "squirmers/io/run_file.hpp"
-#include "squirmers/run/identity.hpp"
-#include "squirmers/run/runner.hpp"
+#include "squirmers/run/drive.hpp"
+#include "squirmers/run/progress.hpp"
 #include "squirmers/run/threads.hpp"
 
 using namespace squirmers;
@@ -36,84 +31,20 @@ int usage() {
   return 2;
 }
 
-// One progress line per second of wall time: simulated time, rate, time left.
-class Progress {
- public:
-  Progress(double t_end, bool quiet) : t_end_(t_end), quiet_(quiet), start_(clock::now()), last_(start_) {}
-  void update(double t, double t0, bool final) {
-    if (quiet_) return;
-    const auto now = clock::now();
-    if (!final && std::chrono::duration<double>(now - last_).count() < 1.0) return;
-    last_ = now;
-    const double wall = std::chrono::duration<double>(now - start_).count();
-    const double rate = wall > 0 ? (t - t0) / wall : 0.0;
-    const double left = rate > 0 ? (t_end_ - t) / rate : 0.0;
-    std::fprintf(stderr, "t = %.6g / %.6g (%5.1f%%)  %.3g time units/s  %.0f s left\n", t, t_end_,
-                 100.0 * t / t_end_, rate, left);
-  }
-
- private:
-  using clock = std::chrono::steady_clock;
-  double t_end_;
-  bool quiet_;
-  clock::time_point start_, last_;
-};
-
-// The frame after whose append the run kills itself (tests), or -1.
-long kill_frame() {
-  const char* v = std::getenv("SQUIRMERS_TEST_KILL_AT_FRAME");
-  if (!v) return -1;
-  char* end = nullptr;
-  const long k = std::strtol(v, &end, 10);
-  if (end == v || *end != '\0')
-    throw std::invalid_argument(std::string("SQUIRMERS_TEST_KILL_AT_FRAME must be a frame index, got '") +
-                                v + "'");
-  return k;
-}
-
 int run_file(const std::string& path, bool quiet, std::optional<double> dt) {
   io::RunFile file(path);
-  const std::string resistance = file.database("resistance");
-  if (resistance != run::resistance_identity())
-    throw std::invalid_argument(path + ": database resistance is '" + resistance +
-                                "' but this build has '" + run::resistance_identity() + "'");
   // The squirmer pair database travels in the run file: no package data is read.
   dynamics::Scene scene = file.scene();
   if (dt) scene.dt = *dt;
   const dynamics::PairTablePtr table = file.pair_table();
-  if (scene.uses_pair_table() && !table)
-    throw std::invalid_argument(path + ": scene squirming = pairdb but the run file carries no "
-                                "pair database (/parameters/pairdb missing)");
-  const std::string model = file.database("squirming_model");
-  const std::string expected = run::squirming_identity(scene, table ? table->content_hash() : "");
-  if (model != expected)
-    throw std::invalid_argument(path + ": database squirming_model is '" + model +
-                                "' but the scene and the run file's pair database give '" +
-                                expected + "'");
+  run::check_identity(path, file.database("resistance"), file.database("squirming_model"), scene, table);
   run::Runner runner(scene, file.settings(), table);  // validates the new dt
-  if (const auto r = file.restart()) {
-    file.truncate(r->frame + 1);
-    if (dt) {
-      runner.restore_state(r->checkpoint, r->frame);
-      file.write_restart(runner.simulation().checkpoint(), r->frame);
-    } else {
-      runner.restore(r->checkpoint, r->frame);
-    }
-  } else {
-    file.truncate(0);
-  }
-  if (dt) file.write_dt(*dt);
-  const long kill_at = kill_frame();
-  const long every = runner.settings().restart_every;
-  const double t0 = runner.simulation().state().t;
-  Progress progress(runner.settings().t_end, quiet);
-  while (!runner.done()) {
-    const run::Frame f = runner.next_frame();
-    file.append(f);
-    if (f.index == kill_at) std::raise(SIGKILL);
-    if (f.index % every == 0 || runner.done()) file.write_restart(runner.simulation().checkpoint(), f.index);
-    progress.update(f.t, t0, runner.done());
-  }
+  const auto restart = file.restart();
+  run::Progress progress(runner.settings().t_end, restart ? restart->checkpoint.state.t : 0.0, false, 1.0);
+  run::DriveOptions options;
+  options.dt = dt;
+  if (!quiet) options.progress = [&](double t, double) { std::fputs(progress.update(t).c_str(), stderr); };
+  run::drive(runner, file, options);
   return 0;
 }
 

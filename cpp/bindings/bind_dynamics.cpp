@@ -4,6 +4,10 @@
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
+#include <cmath>
+#include <type_traits>
+
+#include "squirmers/dynamics/scene_fields.hpp"
 #include "squirmers/dynamics/simulation.hpp"
 #include "squirmers/pairdb/table.hpp"
 
@@ -23,7 +27,83 @@ py::array_t<double> stack(const std::vector<core::RowMatX3>& v, int n) {
   }
   return out;
 }
+
+// A scene field's value as Python: None, int, float, str, a 3-tuple or an (n, 3) array.
+py::object field_to_python(const FieldValue& v) {
+  return std::visit(
+      [](const auto& x) -> py::object {
+        using T = std::decay_t<decltype(x)>;
+        if constexpr (std::is_same_v<T, std::monostate>) return py::none();
+        else if constexpr (std::is_same_v<T, core::Vec3>) return py::make_tuple(x.x(), x.y(), x.z());
+        else return py::cast(x);
+      },
+      v);
+}
+
+const char* kind_key(FieldKind k) {
+  switch (k) {
+    case FieldKind::Integer: return "integer";
+    case FieldKind::Number: return "number";
+    case FieldKind::OptionalNumber: return "optional";
+    case FieldKind::Choice: return "choice";
+    case FieldKind::Vector3: return "vector3";
+    case FieldKind::Rows: return "rows";
+  }
+  return "?";
+}
 }  // namespace
+
+// A Python value for field f, by its kind; std::invalid_argument (ValueError) naming the
+// field: a whole number for n and seed (8.5 is refused, 8.0 taken), a number, None for an
+// absent optional or explicit array, a string for a choice, a 3-vector, an (n, 3) array.
+FieldValue field_from_python(const SceneField& f, const py::object& v) {
+  const std::string repr = py::repr(v);
+  const bool absent = v.is_none();
+  auto number = [&]() -> double {
+    if (py::isinstance<py::str>(v) || py::isinstance<py::bool_>(v) || absent)
+      throw std::invalid_argument(f.name + " must be a number, got " + repr);
+    try {
+      return py::float_(v).cast<double>();
+    } catch (const py::error_already_set&) {
+      throw std::invalid_argument(f.name + " must be a number, got " + repr);
+    }
+  };
+  switch (f.kind) {
+    case FieldKind::Integer: {
+      const double x = number();
+      if (!(std::isfinite(x) && x == std::floor(x) && std::abs(x) < 9.2e18))
+        throw std::invalid_argument(f.name + " must be a whole number, got " + repr);
+      return py::isinstance<py::int_>(v) ? v.cast<std::int64_t>() : static_cast<std::int64_t>(x);
+    }
+    case FieldKind::Number: return number();
+    case FieldKind::OptionalNumber:
+      if (absent) return std::monostate{};
+      return number();
+    case FieldKind::Choice: {
+      if (!py::isinstance<py::str>(v)) {
+        std::string allowed;
+        for (const auto& c : f.choices) allowed += (allowed.empty() ? "" : ", ") + c;
+        throw std::invalid_argument(f.name + " must be one of " + allowed + "; got " + repr);
+      }
+      return v.cast<std::string>();
+    }
+    case FieldKind::Vector3: {
+      const auto a = py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(v);
+      if (!a || a.ndim() != 1 || a.shape(0) != 3)
+        throw std::invalid_argument(f.name + " must be a 3-vector, got " + repr);
+      return core::Vec3(a.at(0), a.at(1), a.at(2));
+    }
+    case FieldKind::Rows: {
+      if (absent) return std::monostate{};
+      const auto a = py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(v);
+      if (!a || a.ndim() != 2 || a.shape(1) != 3)
+        throw std::invalid_argument(f.name + " must have shape (n, 3), got " +
+                                    (a ? std::string(py::str(py::tuple(a.attr("shape")))) : repr));
+      return core::RowMatX3(Eigen::Map<const core::RowMatX3>(a.data(), a.shape(0), 3));
+    }
+  }
+  return std::monostate{};
+}
 
 // A pair table argument (None: no table) as the engine's shared table (a copy of its arrays).
 PairTablePtr shared_table(const pairdb::PairTable* table) {
@@ -50,35 +130,10 @@ void bind_dynamics(py::module_& m) {
   bind_names<SquirmingChoice>(d, "SquirmingChoice");
   bind_names<hydrodynamics::ModelKind>(d, "Hydrodynamics");
 
-  py::class_<Scene>(d, "Scene")
-      .def(py::init<>())
-      .def_readwrite("n", &Scene::n)
-      .def_readwrite("c", &Scene::c)
-      .def_readwrite("domain", &Scene::domain)
-      .def_readwrite("flow", &Scene::flow)
-      .def_readwrite("Sq", &Scene::Sq)
-      .def_readwrite("beta", &Scene::beta)
-      .def_readwrite("squirming", &Scene::squirming)
-      .def_readwrite("G_bh", &Scene::G_bh)
-      .def_readwrite("G_bh_shear", &Scene::G_bh_shear)
-      .def_readwrite("gravity", &Scene::gravity)
-      .def_readwrite("J_sh", &Scene::J_sh)
-      .def_readwrite("J_sq", &Scene::J_sq)
-      .def_readwrite("alpha2", &Scene::alpha2)
-      .def_readwrite("seed", &Scene::seed)
-      .def_readwrite("initial", &Scene::initial)
-      .def_readwrite("initial_min_gap", &Scene::initial_min_gap)
-      .def_readwrite("positions", &Scene::positions)
-      .def_readwrite("orientations", &Scene::orientations)
-      .def_readwrite("integrator", &Scene::integrator)
-      .def_readwrite("dt", &Scene::dt)
-      .def_readwrite("tol", &Scene::tol)
-      .def_readwrite("cutoff", &Scene::cutoff)
-      .def_readwrite("solver", &Scene::solver)
-      .def_readwrite("solver_tol", &Scene::solver_tol)
-      .def_readwrite("hydrodynamics", &Scene::hydrodynamics)
-      .def_readwrite("r_lub", &Scene::r_lub)
-      .def_readwrite("ewald_tol", &Scene::ewald_tol)
+  // The scene's fields as properties, from the one field table (scene_fields.hpp): Python
+  // values in, checked by the field's kind, and out.
+  py::class_<Scene> scene(d, "Scene");
+  scene.def(py::init<>())
       .def("validate", &Scene::validate)
       .def_property_readonly("side", &Scene::side)
       .def_property_readonly("B1", &Scene::B1)
@@ -86,6 +141,39 @@ void bind_dynamics(py::module_& m) {
       .def_property_readonly("torque", &Scene::gravity_torque)
       .def_property_readonly("alpha1", &Scene::alpha1)
       .def_property_readonly("uses_pair_table", &Scene::uses_pair_table);
+  for (const SceneField& f : scene_fields())
+    scene.def_property(
+        f.name.c_str(), py::cpp_function([&f](const Scene& s) { return field_to_python(f.get(s)); }),
+        py::cpp_function([&f](Scene& s, const py::object& v) { f.set(s, field_from_python(f, v)); }),
+        f.doc.c_str());
+  d.def(
+      "scene_fields",
+      [] {
+        const Scene defaults;
+        py::list out;
+        for (const SceneField& f : scene_fields()) {
+          py::dict e;
+          e["name"] = f.name;
+          e["kind"] = kind_key(f.kind);
+          e["choices"] = f.choices;
+          e["doc"] = f.doc;
+          e["default"] = field_to_python(f.get(defaults));
+          out.append(e);
+        }
+        return out;
+      },
+      "The scene's fields in file order: name, kind (integer, number, optional, choice, vector3, rows), "
+      "choices, doc, default (Scene())");
+  d.def(
+      "scene_record",
+      [](const Scene& s) {
+        py::list out;
+        for (const auto& [name, value] : scene_record(s)) out.append(py::make_tuple(name, field_to_python(value)));
+        return out;
+      },
+      py::arg("scene"),
+      "The scene as written to files: (name, value) of every field that has a value, the baseline "
+      "repulsion written out as the key it means");
 
   py::class_<Simulation>(d, "Simulation")
       .def(py::init([](Scene scene, const pairdb::PairTable* table) {

@@ -17,15 +17,10 @@ using namespace squirmers;
 using namespace squirmers::stress;
 
 namespace {
-const char* kPieceNames[kNumPieces] = {"strain", "drag_shear", "elastic", "squirm",
-                                       "drag_squirm", "torque", "drag_torque"};
-
 // The pieces as (N, 9) arrays, U*, Ω* (N, 3) and the smallest gap.
 py::dict to_dict(const ParticleStress& s) {
   py::dict d;
-  const RowMatX9* p[kNumPieces] = {&s.strain, &s.drag_shear, &s.elastic, &s.squirm,
-                                   &s.drag_squirm, &s.torque, &s.drag_torque};
-  for (int k = 0; k < kNumPieces; ++k) d[kPieceNames[k]] = *p[k];
+  for (int k = 0; k < kNumPieces; ++k) d[kPieceNames[k]] = s.piece(k);
   d["U"] = s.U;
   d["W"] = s.W;
   d["min_gap"] = s.min_gap;
@@ -43,9 +38,18 @@ dynamics::PairTablePtr shared_table(const pairdb::PairTable* table);  // bind_dy
 
 void bind_stress(py::module_& m) {
   auto s = m.def_submodule("stress", "Particle stress, its decomposition and sampled runs");
-  s.attr("PIECES") = py::make_tuple(kPieceNames[0], kPieceNames[1], kPieceNames[2],
-                                    kPieceNames[3], kPieceNames[4], kPieceNames[5],
-                                    kPieceNames[6]);
+  s.attr("PIECES") = std::vector<std::string>(kPieceNames.begin(), kPieceNames.end());
+  // {name: the pieces it sums}: the three contributions and the stresslet (particle_stress.hpp).
+  auto pieces_of = [](const PieceSum& sum) {
+    std::vector<std::string> out;
+    for (int k = 0; k < kNumPieces; ++k)
+      if (sum.has[k]) out.emplace_back(kPieceNames[k]);
+    return out;
+  };
+  py::dict sums;
+  for (const PieceSum& c : kContributions) sums[c.name] = pieces_of(c);
+  s.attr("CONTRIBUTIONS") = sums;
+  s.attr("STRESSLET") = pieces_of(kStresslet);
 
   py::class_<StressEvaluator>(s, "StressEvaluator")
       .def(py::init([](const dynamics::Scene& scene, const std::string& factorisation,

@@ -64,7 +64,7 @@ TEST(Scene, ValidationNamesTheKey) {
   };
   EXPECT_NE(bad([](Scene& s) { s.c = 0.7; }).find("c must lie in"), std::string::npos);
   EXPECT_NE(bad([](Scene& s) { s.Sq = -1; }).find("Sq must be >= 0"), std::string::npos);
-  EXPECT_NE(bad([](Scene& s) { s.G_bh = 10.0; }).find("G_bh needs Sq > 0"), std::string::npos);
+  EXPECT_NE(bad([](Scene& s) { s.Sq = 0.0; s.G_bh = 10.0; }).find("G_bh needs Sq > 0"), std::string::npos);
   EXPECT_NE(bad([](Scene& s) { s.Sq = INFINITY; s.J_sh = 1e-2; }).find("J_sh needs"),
             std::string::npos);
   EXPECT_NE(bad([](Scene& s) { s.J_sh = 1e-2; s.J_sq = 1.0; }).find("at most one"),
@@ -437,6 +437,7 @@ Scene head_on() {
   Scene s;
   s.n = 2;
   s.Sq = INFINITY;
+  s.J_sq = 0.0;  // no repulsion
   s.domain = DomainType::Unbounded;
   s.initial = InitialType::Explicit;
   s.positions.resize(2, 3);

@@ -30,6 +30,7 @@ Scene pair_scene(const Vec3& x2) {
   s.domain = dynamics::DomainType::Unbounded;
   s.Sq = INFINITY;
   s.beta = 5.0;
+  s.J_sq = 0.0;  // no repulsion
   s.initial = dynamics::InitialType::Explicit;
   s.positions.resize(2, 3);
   s.positions.row(0) << 0.1, -0.2, 0.3;
@@ -90,6 +91,7 @@ TEST(PairDBScene, NeedsATableOnlyWhenItSquirms) {
   EXPECT_THROW(stress::make_evaluator(s), std::invalid_argument);
   EXPECT_TRUE(s.uses_pair_table());
   s.Sq = 0.0;  // inert: no squirming, no table needed
+  s.J_sq.reset();  // J_sq needs Sq > 0: the baseline repulsion instead
   EXPECT_FALSE(s.uses_pair_table());
   EXPECT_NO_THROW(Simulation{s});
   s.Sq = 1.0;

@@ -36,6 +36,7 @@ Scene explicit_scene(const RowMatX3& x, const RowMatX3& e, double Sq, DomainType
   s.n = static_cast<int>(x.rows());
   s.c = c;
   s.Sq = Sq;
+  (std::isfinite(Sq) ? s.J_sh : s.J_sq) = 0.0;  // no repulsion
   s.domain = domain;
   s.initial = InitialType::Explicit;
   s.positions = x;

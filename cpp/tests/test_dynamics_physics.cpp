@@ -84,6 +84,7 @@ TEST(Physics, EveryPairResistanceIsIndefiniteAndSolvedByLU) {
   s.Sq = 1.0;
   s.beta = 5.0;
   s.squirming = SquirmingChoice::Solitary;  // the LU fallback is what is tested here
+  s.J_sh = 0.0;                             // no repulsion
   s.initial = InitialType::Explicit;
   s.positions = c.x;
   s.orientations = c.e;
@@ -196,6 +197,7 @@ TEST(Physics, TwoInertSpheresInShearFollowBatchelorGreen) {
     Scene s;
     s.n = 2;
     s.Sq = 0.0;
+    s.J_sh = 0.0;  // no repulsion
     s.domain = DomainType::Unbounded;
     s.initial = InitialType::Explicit;
     s.positions.resize(2, 3);

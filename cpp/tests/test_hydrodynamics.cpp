@@ -60,6 +60,7 @@ dynamics::Scene dilute_squirmers() {
   sc.Sq = 1.0;
   sc.beta = 5.0;
   sc.squirming = dynamics::SquirmingChoice::Solitary;
+  sc.J_sh = 0.0;  // no repulsion
   sc.initial_min_gap = 2.0;
   sc.dt = 1e-3;
   return sc;

@@ -187,7 +187,7 @@ def main(argv: list[str] | None = None) -> int:
     args = _parser().parse_args(argv)
     try:
         return args.func(args)
-    except ValueError as exc:
+    except (ValueError, FileNotFoundError, FileExistsError) as exc:  # bad input
         print(f"squirmers {args.command}: error: {exc}", file=sys.stderr)
         return 2
     except RuntimeError as exc:  # squirmers.SimulationError: the run cannot go on

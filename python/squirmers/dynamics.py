@@ -59,13 +59,13 @@ class Simulation:
         shipped file; a path, a ``squirmers.pairdb.PairDatabase`` or its ``table``)."""
         from . import pairdb
 
-        self._scene = scene
+        self._scene = scene.copy()  # the engine's scene: later edits of `scene` do not reach it
         core = scene.to_core()
         self._cpp_obj = _core.dynamics.Simulation(core, pairdb.table_for(scene, database))
 
     @property
     def scene(self) -> Scene:
-        return self._scene
+        return self._scene.copy()
 
     @property
     def state(self) -> State:

@@ -90,6 +90,10 @@ class PairDatabaseError(ValueError):
     """A missing, corrupt or incompatible pair-database file."""
 
 
+class PairDatabaseNotFoundError(PairDatabaseError, FileNotFoundError):
+    """A pair-database file that does not exist (a FileNotFoundError and a PairDatabaseError)."""
+
+
 def grid(eps_min: float, eps_max: float, points: int) -> np.ndarray:
     """points gaps uniform in ln eps from eps_min to eps_max."""
     if not (0 < eps_min < eps_max) or points < 4:
@@ -436,7 +440,7 @@ def load(path=None) -> PairDatabase:
     path = Path(SHIPPED if path is None else path)
     hint = f"rebuild it with: {REBUILD.format(path=path)}"
     if not path.is_file():
-        raise PairDatabaseError(f"pair database {path} not found; {hint}")
+        raise PairDatabaseNotFoundError(f"pair database {path} not found; {hint}")
     try:
         import h5py
 

@@ -1,6 +1,9 @@
 """Run files: one HDF5 file per run (layout: docs/runfile.md), read and written with h5py.
 
-The same layout is read and extended by the standalone executable (cpp/squirmers/io/).
+The layout (format version, elements, per-frame values, the scene's attributes) is the
+engine's (cpp/squirmers/run/run_layout.hpp), which the standalone executable's HDF5 writer
+(cpp/squirmers/io/) uses too; the frame loop is the engine's ``run::drive``, into a
+``RunFile`` (a ``_core.run.RunStore``).
 
     /                                 attr squirmers_run_file = 2 (format version)
     /h5md                             attr version = [1, 1]; author/, creator/ (H5MD 1.1)
@@ -53,23 +56,11 @@ import numpy as np
 
 from . import __version__, _core
 from . import scene_file as _sf
-from .scene import Scene
+from .scene import FIELDS, Scene
 
-FORMAT_VERSION = 2  # 2: scene.squirming and /parameters/pairdb
-#: Time-dependent elements (H5MD): path -> (per-frame shape given N, dtype).
-ELEMENTS = {
-    "particles/all/position": (lambda n: (n, 3), np.float64),
-    "particles/all/image": (lambda n: (n, 3), np.int64),
-    "particles/all/orientation": (lambda n: (n, 3), np.float64),
-    "particles/all/box/edges": (lambda n: (3, 3), np.float64),
-    "observables/min_gap": (lambda n: (), np.float64),
-    "observables/lees_edwards_offset": (lambda n: (), np.float64),
-    "observables/polar_order": (lambda n: (3,), np.float64),
-    "observables/stress_pieces": (lambda n: (7, 3, 3), np.float64),
-    "observables/velocity": (lambda n: (3,), np.float64),
-    "observables/angular_velocity": (lambda n: (3,), np.float64),
-}
-_STRESS = ("stress_pieces", "velocity", "angular_velocity")
+FORMAT_VERSION = _core.run.RUN_FILE_FORMAT
+#: Every time-dependent element (H5MD) a run file may hold, in file order.
+ELEMENTS = tuple(_core.run.element_paths())
 _MAX_VECTORS = 4  # the integrators' memory: at most 4 vectors of 6N (AB4 history)
 
 
@@ -96,69 +87,56 @@ def _write_pairdb(group: h5py.Group, database) -> str:
     return digest
 
 
-def _elements_for(spec: _sf.RunSpec, periodic: bool) -> list[str]:
-    out = []
-    for path in ELEMENTS:
-        name = path.rsplit("/", 1)[-1]
-        if path.startswith("particles/all/") and name in _sf.RECORDABLE and name not in spec.run.record:
-            continue
-        if name == "edges" and not periodic:
-            continue
-        if name in _STRESS and "stress" not in spec.run.record:
-            continue
-        out.append(path)
-    return out
-
-
 def _write_scene(group: h5py.Group, scene: Scene, text: str) -> None:
-    for f in dataclasses.fields(Scene):
-        v = getattr(scene, f.name)
-        if v is None:
-            continue
-        if f.name in ("positions", "orientations"):
-            group.create_dataset(f.name, data=np.asarray(v, dtype=np.float64))
-        elif f.name == "gravity":
-            group.attrs[f.name] = np.asarray(v, dtype=np.float64)
-        elif isinstance(v, str):
-            group.attrs[f.name] = v
-        elif f.name in ("n", "seed"):
-            group.attrs[f.name] = np.int64(v)
+    """/parameters/scene: the engine's record of the scene, one attribute per field (the
+    explicit start's arrays as datasets), and the scene file text."""
+    kinds = {f["name"]: f["kind"] for f in FIELDS}
+    for name, v in _core.dynamics.scene_record(scene.to_core()):
+        kind = kinds[name]
+        if kind == "rows":
+            group.create_dataset(name, data=np.asarray(v, dtype=np.float64))
+        elif kind == "vector3":
+            group.attrs[name] = np.asarray(v, dtype=np.float64)
+        elif kind == "choice":
+            group.attrs[name] = v
+        elif kind == "integer":
+            group.attrs[name] = np.int64(v)
         else:
-            group.attrs[f.name] = np.float64(v)
+            group.attrs[name] = np.float64(v)
     group.attrs["toml"] = text
 
 
 def _read_scene(group: h5py.Group) -> Scene:
-    values: dict[str, Any] = {}
-    for f in dataclasses.fields(Scene):
-        if f.name in ("positions", "orientations"):
-            if f.name in group:
-                values[f.name] = group[f.name][()]
-        elif f.name in group.attrs:
-            v = group.attrs[f.name]
-            if f.name == "gravity":
-                values[f.name] = tuple(float(x) for x in v)
-            elif isinstance(v, (bytes, str)):
-                values[f.name] = v.decode() if isinstance(v, bytes) else v
-            elif f.name in ("n", "seed"):
-                values[f.name] = int(v)
-            else:
-                values[f.name] = float(v)
-    return Scene(**values)
+    """The scene of /parameters/scene, by the engine's rules (run_layout.hpp)."""
+    record = []
+    for f in FIELDS:
+        name = f["name"]
+        if f["kind"] == "rows":
+            if name in group:
+                record.append((name, group[name][()]))
+        elif name in group.attrs:
+            v = group.attrs[name]
+            if isinstance(v, bytes):
+                v = v.decode()
+            elif isinstance(v, np.generic):
+                v = v.item()
+            record.append((name, v))
+    return Scene.from_core(_core.run.scene_from_record(record))
 
 
 def create(path: str | Path, spec: _sf.RunSpec, overwrite: bool = False) -> None:
     """Prepare the run file at ``path`` for ``spec``: parameters, the pair database the
     scene uses (``spec.database``, default the shipped file), empty elements and two empty
-    restart slots. Raises ValueError if ``path`` exists (unless ``overwrite``) or cannot be
-    written, and squirmers.pairdb.PairDatabaseError (a ValueError naming the file) for a
-    missing or corrupt database."""
+    restart slots. Raises FileExistsError if ``path`` exists (unless ``overwrite``),
+    ValueError if it cannot be written, and squirmers.pairdb.PairDatabaseError (a ValueError
+    naming the file; for a missing one also a FileNotFoundError) for a missing or corrupt
+    database."""
     from . import pairdb
 
     spec.validate()
     path = Path(path)
     if path.exists() and not overwrite:
-        raise ValueError(f"{path} exists: resume it with `squirmers run --resume {path}`, "
+        raise FileExistsError(f"{path} exists: resume it with `squirmers run --resume {path}`, "
                          f"or pass --force to start again")
     database = pairdb.load(spec.database) if spec.scene.uses_pair_database else None
     try:
@@ -192,9 +170,9 @@ def create(path: str | Path, spec: _sf.RunSpec, overwrite: bool = False) -> None
         box.attrs["dimension"] = np.int32(3)
         box.attrs["boundary"] = ["periodic" if periodic else "none"] * 3
         # ~32 KiB chunks along the frames (at least one frame per chunk).
-        for p in _elements_for(spec, periodic):
-            shape_fn, dtype = ELEMENTS[p]
-            shape = shape_fn(n)
+        for p, shape, dtype in _core.run.elements_for(list(spec.run.record), periodic,
+                                                      "stress" in spec.run.record, n):
+            shape = tuple(shape)
             per_frame = max(1, int(np.prod(shape))) * 8
             chunk = max(1, 32768 // per_frame)
             g = f.create_group(p)
@@ -218,16 +196,18 @@ def create(path: str | Path, spec: _sf.RunSpec, overwrite: bool = False) -> None
                 s.attrs[key] = np.int64(-1)
 
 
-class RunFile:
-    """An open run file. ``mode`` "r" (read) or "r+" (the driver's read-write).
+class RunFile(_core.run.RunStore):
+    """An open run file. ``mode`` "r" (read) or "r+" (the driver's read-write); as a
+    ``_core.run.RunStore`` the engine's frame loop writes to it.
 
-    Raises ValueError naming the path when the file is missing, not HDF5 (corrupt), not a
-    squirmers run file (foreign) or of another format version."""
+    Raises FileNotFoundError when the file is missing, and ValueError naming the path when it
+    is not HDF5 (corrupt), not a squirmers run file (foreign) or of another format version."""
 
     def __init__(self, path: str | Path, mode: str = "r"):
+        super().__init__()
         self.path = Path(path)
         if not self.path.exists():
-            raise ValueError(f"run file {self.path} does not exist")
+            raise FileNotFoundError(f"run file {self.path} does not exist")
         if not h5py.is_hdf5(self.path):
             raise ValueError(f"{self.path} is not an HDF5 file (corrupt or not a run file)")
         try:
@@ -357,19 +337,9 @@ class RunFile:
         return self._open
 
     def append(self, frame: dict) -> None:
-        """Append one frame (a dict from ``_core.run.Runner.next_frame``) and flush."""
-        values = {
-            "particles/all/position": frame["position"],
-            "particles/all/image": frame["image"],
-            "particles/all/orientation": frame["orientation"],
-            "particles/all/box/edges": frame["edges"],
-            "observables/min_gap": frame["min_gap"],
-            "observables/lees_edwards_offset": frame["offset"],
-            "observables/polar_order": frame["polar_order"],
-        }
-        for name in _STRESS:
-            if name in frame:
-                values[f"observables/{name}"] = frame[name]
+        """Append one frame (``{"index", "t", "step", "elements": {path: value}}`` from the
+        engine) to every element present, and flush."""
+        values = frame["elements"]
         for p, *datasets in self._datasets():
             for ds, v in zip(datasets, (values[p], frame["step"], frame["t"])):
                 m = ds.shape[0]

@@ -83,9 +83,10 @@ class Scan:
 
 
 def _held_value(scene, hold: str) -> float:
-    """The base scene's repulsion expressed in the held group (model.md §1)."""
+    """The base scene's repulsion expressed in the held group (model.md §1); a base that
+    gives neither J has the baseline's (the engine's alpha1, J_sh = 1e-2 in shear)."""
     j_sh = scene.J_sh if scene.J_sh is not None else (
-        scene.J_sq * scene.Sq if scene.J_sq is not None else 0.0)
+        scene.J_sq * scene.Sq if scene.J_sq is not None else scene.to_core().alpha1)
     if hold == "J_sh":
         return j_sh
     if scene.J_sq is not None:
@@ -149,6 +150,8 @@ def load(path: str | Path) -> Scan:
     path = Path(path)
     try:
         data = tomllib.loads(path.read_text())
+    except FileNotFoundError:
+        raise FileNotFoundError(f"scan file {path} does not exist") from None
     except OSError as exc:
         raise ValueError(f"cannot read scan file {path}: {exc.strerror}") from None
     except tomllib.TOMLDecodeError as exc:

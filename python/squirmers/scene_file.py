@@ -3,7 +3,8 @@
 
     database = "my_pairdb.h5"   # optional: the squirmer pair database (relative to this
                                 # file; default the shipped one), copied into the run file
-    [scene]                 # any field of squirmers.Scene; missing ones: the paper's baseline
+    [scene]                 # any field of squirmers.Scene; missing ones: its defaults, the
+                            # paper's baseline
     n = 64                  # N
     c = 0.1                 # volume fraction
     flow = "shear"          # or "planar-extension" (domain = "unbounded"; docs/extension.md)
@@ -21,10 +22,11 @@
     record = ["position", "orientation", "stress"]   # also "image"; the geometric
                                                      # observables are always recorded
 
-Defaults are the paper's baseline (Ishikawa & Pedley 2007 §3: N = 64, c = 0.1, Sq = 1,
-beta = 5, J_sh = 1e-2, alpha2 = 1000, t = 0-100, averages over 20-100). The baseline
-repulsion is J_sh = 1e-2 unless the file gives J_sq; in still fluid (Sq = inf) it is the
-same alpha1 on the squirming scale, J_sq = 1e-2. ``J_sh = 0`` switches repulsion off.
+Defaults are squirmers.Scene's, the paper's baseline (Ishikawa & Pedley 2007 §3: N = 64,
+c = 0.1, Sq = 1, beta = 5, J_sh = 1e-2, alpha2 = 1000), and t = 0-100 averaged over 20-100:
+an empty file is ``RunSpec(Scene())``. Without J_sh or J_sq the repulsion is the baseline's
+on the flow's own scale (J_sq = 1e-2 in still fluid); ``J_sh = 0`` switches it off. Each
+key's type is its field's kind in the engine's field table (squirmers.scene.FIELDS).
 Unknown keys, wrong types and out-of-range values raise ValueError naming the key.
 """
 
@@ -41,18 +43,14 @@ except ImportError:  # Python < 3.11
     import tomli as tomllib
 
 from . import _core
-from .scene import Scene
+from .scene import FIELDS, Scene, _core_scene
 
 RECORDABLE = ("position", "orientation", "image", "stress")
 
-#: The paper's baseline, on top of the engine's Scene defaults.
-BASELINE_SCENE: dict[str, Any] = {"n": 64, "c": 0.1, "Sq": 1.0, "beta": 5.0, "alpha2": 1000.0}
-BASELINE_J = 1e-2
-
-_INT = {"n", "seed"}
-_STR = {"domain", "flow", "initial", "integrator", "solver", "squirming", "hydrodynamics"}
-_OPTIONAL = {"G_bh", "G_bh_shear", "J_sh", "J_sq"}
-_ARRAYS = {"positions", "orientations"}
+#: The TOML type of each scene key, from its field's kind.
+_TOML_KIND = {"integer": "int", "number": "float", "optional": "float", "choice": "str",
+              "vector3": "vec3", "rows": "rows"}
+_KINDS = {f["name"]: _TOML_KIND[f["kind"]] for f in FIELDS}
 
 
 @dataclasses.dataclass
@@ -143,15 +141,7 @@ def _typed(table: str, key: str, value: Any, kind: str) -> Any:
 
 
 def _scene_kind(key: str) -> str:
-    if key in _INT:
-        return "int"
-    if key in _STR:
-        return "str"
-    if key == "gravity":
-        return "vec3"
-    if key in _ARRAYS:
-        return "rows"
-    return "float"
+    return _KINDS[key]
 
 
 def from_dict(data: dict[str, Any]) -> RunSpec:
@@ -169,16 +159,12 @@ def from_dict(data: dict[str, Any]) -> RunSpec:
     for name, table in (("scene", scene_in), ("run", run_in)):
         if not isinstance(table, dict):
             raise ValueError(f"{name} must be a table")
-    fields = {f.name for f in dataclasses.fields(Scene)}
+    fields = set(_KINDS)
     unknown = sorted(set(scene_in) - fields)
     if unknown:
         raise ValueError(f"unknown scene keys: {', '.join('scene.' + k for k in unknown)} "
                          f"(allowed: {', '.join(sorted(fields))})")
-    values = dict(BASELINE_SCENE)
-    for key, value in scene_in.items():
-        values[key] = _typed("scene", key, value, _scene_kind(key))
-    if "J_sh" not in values and "J_sq" not in values:
-        values["J_sh" if math.isfinite(values["Sq"]) else "J_sq"] = BASELINE_J
+    values = {key: _typed("scene", key, value, _scene_kind(key)) for key, value in scene_in.items()}
     run_fields = {f.name for f in dataclasses.fields(RunSettings)}
     unknown = sorted(set(run_in) - run_fields)
     if unknown:
@@ -212,6 +198,8 @@ def load(path: str | Path) -> RunSpec:
     path = Path(path)
     try:
         text = path.read_text()
+    except FileNotFoundError:
+        raise FileNotFoundError(f"scene file {path} does not exist") from None
     except OSError as exc:
         raise ValueError(f"cannot read scene file {path}: {exc.strerror}") from None
     try:
@@ -244,20 +232,18 @@ def dumps(spec: RunSpec) -> str:
     the defaults of the version that reads it; ``loads(dumps(s))`` gives ``s`` again."""
     lines = [] if spec.database is None else [f"database = {_toml_value(spec.database)}", ""]
     lines.append("[scene]")
-    no_repulsion = spec.scene.J_sh is None and spec.scene.J_sq is None
-    for f in dataclasses.fields(Scene):
-        v = getattr(spec.scene, f.name)
-        if no_repulsion and f.name == ("J_sh" if math.isfinite(spec.scene.Sq) else "J_sq"):
-            v = 0.0  # no repulsion, written so that the baseline default does not apply
-        if v is None or (f.name == "flow" and v == "shear"):
+    # Every field with a value, the baseline repulsion as the key it means (the engine's
+    # record), so the text reads back the same scene under any later defaults.
+    for name, v in _core.dynamics.scene_record(_scene_error(lambda: _core_scene(spec.scene))):
+        if name == "flow" and v == "shear":
             # flow: written only when it is not simple shear, so that a shear scene's text (and
             # its campaign key) is the one of the versions before the key existed.
             continue
-        if f.name in _ARRAYS:
+        if _KINDS[name] == "rows":
             v = [[float(x) for x in row] for row in v]
-        elif f.name == "gravity":
+        elif _KINDS[name] == "vec3":
             v = [float(x) for x in v]
-        lines.append(f"{f.name} = {_toml_value(v)}")
+        lines.append(f"{name} = {_toml_value(v)}")
     lines.append("")
     lines.append("[run]")
     for f in dataclasses.fields(RunSettings):
@@ -266,4 +252,4 @@ def dumps(spec: RunSpec) -> str:
     return text
 
 
-__all__ = ["BASELINE_SCENE", "RunSettings", "RunSpec", "dumps", "from_dict", "load", "loads"]
+__all__ = ["RunSettings", "RunSpec", "dumps", "from_dict", "load", "loads"]

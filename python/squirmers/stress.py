@@ -26,11 +26,10 @@ from . import _core
 from .scene import Scene
 
 PIECES = tuple(_core.stress.PIECES)
-CONTRIBUTIONS = {
-    "shearing": ("strain", "drag_shear", "elastic"),
-    "squirming": ("squirm", "drag_squirm"),
-    "bottom_heaviness": ("torque", "drag_torque"),
-}
+#: The paper's three contributions as the pieces each sums, and the stresslet's pieces (the
+#: engine's tables, cpp/squirmers/stress/particle_stress.hpp).
+CONTRIBUTIONS = {name: tuple(pieces) for name, pieces in _core.stress.CONTRIBUTIONS.items()}
+STRESSLET = tuple(_core.stress.STRESSLET)
 
 
 @dataclasses.dataclass(frozen=True)
@@ -55,13 +54,13 @@ class ParticleStress:
 
     @property
     def stresslet(self) -> np.ndarray:
-        """S = R_SE:E_inf - R_SU.U* + S_sq (N, 3, 3), symmetric."""
-        return self.strain + self.drag_shear + self.squirm + self.drag_squirm + self.drag_torque
+        """S = R_SE:E_inf - R_SU.U* + S_sq (N, 3, 3), symmetric: every piece but S' and J."""
+        return sum(getattr(self, p) for p in STRESSLET)
 
     @property
     def total(self) -> np.ndarray:
-        """H = S + S' + J (N, 3, 3)."""
-        return self.stresslet + self.torque + self.elastic
+        """H = S + S' + J (N, 3, 3): every piece."""
+        return sum(getattr(self, p) for p in PIECES)
 
     def mean(self) -> np.ndarray:
         """Particle average of H (3, 3)."""
@@ -86,13 +85,13 @@ class StressEvaluator:
     def __init__(self, scene: Scene, factorisation: str = "auto", database=None):
         from . import pairdb
 
-        self._scene = scene
+        self._scene = scene.copy()  # the engine's scene: later edits of `scene` do not reach it
         self._cpp_obj = _core.stress.StressEvaluator(scene.to_core(), factorisation,
                                                      pairdb.table_for(scene, database))
 
     @property
     def scene(self) -> Scene:
-        return self._scene
+        return self._scene.copy()
 
     def offset(self, t: float) -> float:
         """Lees-Edwards image offset delta(t) = (shear rate L t) mod L of the scene's box
@@ -197,19 +196,19 @@ class RheologyRecord:
 class Rheometer:
     """A Simulation of ``scene`` with the stress sampled during the run. Squirming: the
     scene's ``squirming``: ``pairdb`` the pairwise superposition of squirming.md §3 over
-    the 22 functions of ``pair_database`` (None: the shipped file; forces, torques and
+    the 22 functions of ``database`` (None: the shipped file; forces, torques and
     stresslets), or ``solitary``."""
 
-    def __init__(self, scene: Scene, pair_database=None):
+    def __init__(self, scene: Scene, database=None):
         from . import pairdb
 
-        self._scene = scene
+        self._scene = scene.copy()  # the engine's scene: later edits of `scene` do not reach it
         self._cpp_obj = _core.stress.Rheometer(scene.to_core(),
-                                               pairdb.table_for(scene, pair_database))
+                                               pairdb.table_for(scene, database))
 
     @property
     def scene(self) -> Scene:
-        return self._scene
+        return self._scene.copy()
 
     def run(self, t_end: float, sample_every: int = 10, state_every: int = 0) -> RheologyRecord:
         """Advance to ``t_end``: sample the current state and then every ``sample_every``

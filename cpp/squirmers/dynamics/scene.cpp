@@ -100,9 +100,14 @@ double Scene::gravity_torque() const {
   return 0.0;
 }
 double Scene::alpha1() const {
-  if (J_sh) return *J_sh;
-  if (J_sq) return 2.0 / 3.0 * B1() * *J_sq;
-  return 0.0;
+  const Scene s = with_explicit_repulsion();
+  return s.J_sh ? *s.J_sh : 2.0 / 3.0 * B1() * *s.J_sq;
+}
+
+Scene Scene::with_explicit_repulsion() const {
+  Scene s = *this;
+  if (!J_sh && !J_sq) (sheared() ? s.J_sh : s.J_sq) = kBaselineRepulsion;
+  return s;
 }
 
 box::Domain Scene::make_domain() const {

@@ -6,7 +6,12 @@
 // extension the strain rate ε̇ = 1 in its place) and B1 = (3/2)Sq (paper 2.10); in still fluid (Sq = +∞, the paper's convention) the time unit is a/B1
 // (B1 = 1). B2 = βB1. Gravity torque T0 = (2/3)B1·G_bh (= G'_bh = G_bh·Sq in shear units,
 // model.md §5), or G'_bh given directly (needed for inert bottom-heavy spheres, Sq = 0).
-// Repulsion α1 = J_sh (shear units) or (2/3)B1·J_sq (paper 3.3); neither: no repulsion.
+// Repulsion α1 = J_sh (shear units) or (2/3)B1·J_sq (paper 3.3); neither given: the paper's
+// baseline 10⁻² on the flow's own scale (J_sh in shear, J_sq in still fluid); 0: none.
+//
+// The defaults are the paper's baseline scene (§3: N = 64, c = 0.1, Sq = 1, β = 5, J_sh =
+// 10⁻², α2 = 1000), so `Scene{}`, Python's `Scene()` and an empty scene file are one scene.
+// The fields are listed, with their docs, in scene_fields.hpp.
 #pragma once
 
 #include <cstdint>
@@ -18,6 +23,9 @@
 #include "squirmers/hydrodynamics/model.hpp"
 
 namespace squirmers::dynamics {
+
+// The paper's repulsion α1 = 10⁻² on the flow's scale (§3), taken when a scene gives no J.
+constexpr double kBaselineRepulsion = 1e-2;
 
 enum class DomainType { Periodic, Unbounded };
 // The background flow at unit rate (forcing.hpp): simple shear, γ̇ = 1 (the paper's), or
@@ -39,8 +47,8 @@ struct Scene {
   DomainType domain = DomainType::Periodic;
   FlowType flow = FlowType::Shear;
   // Squirming: Sq = 2B1/(3aγ̇) ≥ 0, or +∞ for still fluid; β = B2/B1.
-  double Sq = 0.0;
-  double beta = 0.0;
+  double Sq = 1.0;
+  double beta = 5.0;
   // The squirming model (dynamics/squirming_model.hpp); PairDB needs a table when Sq > 0.
   SquirmingChoice squirming = SquirmingChoice::PairDB;
   // Bottom-heaviness: at most one of G_bh (squirming scale, needs Sq > 0) and G_bh_shear
@@ -48,7 +56,8 @@ struct Scene {
   std::optional<double> G_bh;
   std::optional<double> G_bh_shear;
   core::Vec3 gravity{0.0, 0.0, -1.0};
-  // Repulsion: at most one of J_sh (needs finite Sq) and J_sq (needs Sq > 0); α2 its range.
+  // Repulsion: at most one of J_sh (needs finite Sq) and J_sq (needs Sq > 0); neither: the
+  // baseline kBaselineRepulsion on the flow's own scale; α2 its range.
   std::optional<double> J_sh;
   std::optional<double> J_sq;
   double alpha2 = 1000.0;
@@ -91,6 +100,9 @@ struct Scene {
   double B2() const;
   double gravity_torque() const;  // T0
   double alpha1() const;
+  // This scene with the baseline repulsion written out as the key it means (J_sh = 10⁻² when
+  // sheared, J_sq = 10⁻² in still fluid) when neither J_sh nor J_sq is given.
+  Scene with_explicit_repulsion() const;
   box::Domain make_domain() const;
   forcing::Forcing forcing() const;
   hydrodynamics::ModelSpec model_spec() const;

@@ -5,24 +5,11 @@
 #include <stdexcept>
 
 #include "squirmers/core/errors.hpp"
+#include "squirmers/run/run_layout.hpp"
 
 namespace squirmers::io {
 
 namespace {
-constexpr std::int64_t kFormatVersion = 2;
-
-// Time-dependent elements (H5MD: value/step/time) a run file may hold.
-const std::array<const char*, 10> kElements = {
-    "particles/all/position",       "particles/all/image",         "particles/all/orientation",
-    "particles/all/box/edges",      "observables/min_gap",         "observables/lees_edwards_offset",
-    "observables/polar_order",      "observables/stress_pieces",   "observables/velocity",
-    "observables/angular_velocity"};
-
-std::optional<double> optional_attr(hid_t g, const char* name) {
-  if (!has_attr(g, name)) return std::nullopt;
-  return read_attr_double(g, name);
-}
-
 core::RowMatX3 read_x3(hid_t loc, const std::string& path) {
   Handle d = open_dataset(loc, path);
   const auto dims = shape(d);
@@ -55,9 +42,9 @@ RunFile::RunFile(const std::string& path) : path_(path) {
   if (!has_attr(file_, "squirmers_run_file"))
     throw std::runtime_error(path + ": not a squirmers run file (no squirmers_run_file attribute)");
   const auto version = read_attr_int(file_, "squirmers_run_file");
-  if (version != kFormatVersion)
+  if (version != run::kRunFileFormat)
     throw std::runtime_error(core::concat(path, ": run file format ", version, ", this build reads ",
-                                          kFormatVersion));
+                                          run::kRunFileFormat));
   for (const char* g : {"parameters/scene", "parameters/run", "restart"})
     if (!exists(file_, g)) throw std::runtime_error(path + ": run file lacks /" + g);
   Handle scene = open_group(file_, "parameters/scene");
@@ -65,43 +52,33 @@ RunFile::RunFile(const std::string& path) : path_(path) {
 }
 
 dynamics::Scene RunFile::scene() const {
-  Handle g = open_group(file_, "parameters/scene");
-  dynamics::Scene s;
-  s.n = static_cast<int>(read_attr_int(g, "n"));
-  s.c = read_attr_double(g, "c");
-  s.domain = core::parse<dynamics::DomainType>(read_attr_string(g, "domain"));
-  // Absent in run files written before the flow key: simple shear.
-  if (has_attr(g, "flow")) s.flow = core::parse<dynamics::FlowType>(read_attr_string(g, "flow"));
-  s.Sq = read_attr_double(g, "Sq");
-  s.beta = read_attr_double(g, "beta");
-  s.squirming = core::parse<dynamics::SquirmingChoice>(read_attr_string(g, "squirming"));
-  s.G_bh = optional_attr(g, "G_bh");
-  s.G_bh_shear = optional_attr(g, "G_bh_shear");
-  const auto gravity = read_attr_doubles(g, "gravity");
-  if (gravity.size() != 3) throw std::runtime_error("scene gravity must be a 3-vector");
-  s.gravity = core::Vec3(gravity[0], gravity[1], gravity[2]);
-  s.J_sh = optional_attr(g, "J_sh");
-  s.J_sq = optional_attr(g, "J_sq");
-  s.alpha2 = read_attr_double(g, "alpha2");
-  const auto seed = read_attr_int(g, "seed");
-  if (seed < 0) throw std::runtime_error("scene seed must be >= 0");
-  s.seed = static_cast<std::uint64_t>(seed);
-  s.initial = core::parse<dynamics::InitialType>(read_attr_string(g, "initial"));
-  s.initial_min_gap = read_attr_double(g, "initial_min_gap");
-  if (exists(file_, "parameters/scene/positions")) s.positions = read_x3(file_, "parameters/scene/positions");
-  if (exists(file_, "parameters/scene/orientations"))
-    s.orientations = read_x3(file_, "parameters/scene/orientations");
-  s.integrator = core::parse<dynamics::IntegratorType>(read_attr_string(g, "integrator"));
-  s.dt = read_attr_double(g, "dt");
-  s.tol = read_attr_double(g, "tol");
-  s.cutoff = read_attr_double(g, "cutoff");
-  s.solver = core::parse<hydrodynamics::SolverKind>(read_attr_string(g, "solver"));
-  s.solver_tol = read_attr_double(g, "solver_tol");
-  // Absent in run files written before the hydrodynamic models: the paper's pairwise model.
-  if (has_attr(g, "hydrodynamics")) s.hydrodynamics = core::parse<hydrodynamics::ModelKind>(read_attr_string(g, "hydrodynamics"));
-  if (has_attr(g, "r_lub")) s.r_lub = read_attr_double(g, "r_lub");
-  if (has_attr(g, "ewald_tol")) s.ewald_tol = read_attr_double(g, "ewald_tol");
-  return s;
+  const std::string where = "parameters/scene";
+  Handle g = open_group(file_, where);
+  // The attributes present, by the kind their field has (dynamics/scene_fields.hpp); the
+  // explicit start's arrays are datasets.
+  std::vector<std::pair<std::string, dynamics::FieldValue>> record;
+  for (const dynamics::SceneField& f : dynamics::scene_fields()) {
+    using K = dynamics::FieldKind;
+    if (f.kind == K::Rows) {
+      if (exists(file_, where + "/" + f.name)) record.emplace_back(f.name, read_x3(file_, where + "/" + f.name));
+      continue;
+    }
+    if (!has_attr(g, f.name)) continue;
+    switch (f.kind) {
+      case K::Integer: record.emplace_back(f.name, read_attr_int(g, f.name)); break;
+      case K::Number:
+      case K::OptionalNumber: record.emplace_back(f.name, read_attr_double(g, f.name)); break;
+      case K::Choice: record.emplace_back(f.name, read_attr_string(g, f.name)); break;
+      case K::Vector3: {
+        const auto v = read_attr_doubles(g, f.name);
+        if (v.size() != 3) throw std::runtime_error(core::concat(path_, ": scene ", f.name, " must be a 3-vector"));
+        record.emplace_back(f.name, core::Vec3(v[0], v[1], v[2]));
+        break;
+      }
+      case K::Rows: break;
+    }
+  }
+  return run::scene_from_record(record);
 }
 
 run::Settings RunFile::settings() const {
@@ -158,8 +135,8 @@ dynamics::PairTablePtr RunFile::pair_table() const {
 
 long RunFile::frames() const {
   long m = -1;
-  for (const char* e : kElements) {
-    const std::string p = e;
+  for (const run::Element& e : run::run_elements()) {
+    const std::string p = e.path;
     if (!exists(file_, p)) continue;
     for (const char* part : {"/value", "/step", "/time"}) {
       Handle d = open_dataset(file_, p + part);
@@ -170,14 +147,14 @@ long RunFile::frames() const {
   return std::max(m, 0L);
 }
 
-std::optional<Restart> RunFile::restart() const {
+std::optional<run::Restart> RunFile::restart() {
   Handle r = open_group(file_, "restart");
   const auto current = read_attr_int(r, "current");
   if (current < 0) return std::nullopt;
   if (current > 1) throw std::runtime_error(path_ + ": /restart.current must be -1, 0 or 1");
   const std::string slot = core::concat("restart/slot", current);
   Handle g = open_group(file_, slot);
-  Restart out;
+  run::Restart out;
   dynamics::Checkpoint& c = out.checkpoint;
   c.state.x = read_x3(file_, slot + "/x");
   c.state.e = read_x3(file_, slot + "/e");
@@ -203,8 +180,8 @@ std::optional<Restart> RunFile::restart() const {
 }
 
 void RunFile::truncate(long frames) {
-  for (const char* e : kElements) {
-    const std::string p = e;
+  for (const run::Element& e : run::run_elements()) {
+    const std::string p = e.path;
     if (!exists(file_, p)) continue;
     for (const char* part : {"/value", "/step", "/time"}) {
       Handle d = open_dataset(file_, p + part);
@@ -215,36 +192,16 @@ void RunFile::truncate(long frames) {
 }
 
 void RunFile::append(const run::Frame& f) {
-  const auto have = [&](const char* p) { return exists(file_, p); };
-  if (have("particles/all/position"))
-    append_element(file_, "particles/all/position", H5T_NATIVE_DOUBLE, f.x.data(), f.step, f.t);
-  if (have("particles/all/image"))
-    append_element(file_, "particles/all/image", H5T_NATIVE_INT64, f.image.data(), f.step, f.t);
-  if (have("particles/all/orientation"))
-    append_element(file_, "particles/all/orientation", H5T_NATIVE_DOUBLE, f.e.data(), f.step, f.t);
-  if (have("particles/all/box/edges")) {
-    // Row-major 3 × 3, rows the box vectors.
-    std::array<double, 9> m;
-    for (int i = 0; i < 3; ++i)
-      for (int j = 0; j < 3; ++j) m[3 * i + j] = f.edges(i, j);
-    append_element(file_, "particles/all/box/edges", H5T_NATIVE_DOUBLE, m.data(), f.step, f.t);
-  }
-  if (have("observables/min_gap"))
-    append_element(file_, "observables/min_gap", H5T_NATIVE_DOUBLE, &f.min_gap, f.step, f.t);
-  if (have("observables/lees_edwards_offset"))
-    append_element(file_, "observables/lees_edwards_offset", H5T_NATIVE_DOUBLE, &f.offset, f.step, f.t);
-  if (have("observables/polar_order")) {
-    const std::array<double, 3> p = {f.polar_order.x(), f.polar_order.y(), f.polar_order.z()};
-    append_element(file_, "observables/polar_order", H5T_NATIVE_DOUBLE, p.data(), f.step, f.t);
-  }
-  if (f.has_stress) {
-    if (have("observables/stress_pieces"))
-      append_element(file_, "observables/stress_pieces", H5T_NATIVE_DOUBLE, f.pieces.data(), f.step, f.t);
-    const std::array<double, 3> u = {f.U.x(), f.U.y(), f.U.z()}, w = {f.W.x(), f.W.y(), f.W.z()};
-    if (have("observables/velocity"))
-      append_element(file_, "observables/velocity", H5T_NATIVE_DOUBLE, u.data(), f.step, f.t);
-    if (have("observables/angular_velocity"))
-      append_element(file_, "observables/angular_velocity", H5T_NATIVE_DOUBLE, w.data(), f.step, f.t);
+  for (const run::Element& e : run::run_elements()) {
+    if (e.stress_only && !f.has_stress) continue;
+    if (!exists(file_, e.path)) continue;
+    const std::vector<double> value = run::frame_value(f, e);
+    if (e.integer) {
+      const std::vector<std::int64_t> counts(value.begin(), value.end());
+      append_element(file_, e.path, H5T_NATIVE_INT64, counts.data(), f.step, f.t);
+    } else {
+      append_element(file_, e.path, H5T_NATIVE_DOUBLE, value.data(), f.step, f.t);
+    }
   }
   if (H5Fflush(file_, H5F_SCOPE_GLOBAL) < 0) throw std::runtime_error(path_ + ": flush failed");
 }

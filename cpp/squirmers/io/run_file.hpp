@@ -1,7 +1,8 @@
 // Run files (docs/runfile.md) for the standalone executable: the same HDF5 layout the Python
 // side writes (python/squirmers/runfile.py), read and extended with the HDF5 C library.
 // The file is prepared by Python (scene, settings, empty datasets, two restart slots);
-// this class reads the scene and the restart state, appends frames and writes restarts.
+// this class reads the scene and the restart state, appends frames and writes restarts (the
+// run::RunStore that run::drive writes to). The layout is run/run_layout.hpp's.
 //
 // Crash safety: each frame is appended to every element and flushed; then the restart state
 // is written into the slot not in use, flushed, and only then /restart.current is switched
@@ -14,16 +15,11 @@
 
 #include "squirmers/dynamics/simulation.hpp"
 #include "squirmers/io/hdf5_handle.hpp"
-#include "squirmers/run/runner.hpp"
+#include "squirmers/run/run_store.hpp"
 
 namespace squirmers::io {
 
-struct Restart {
-  dynamics::Checkpoint checkpoint;
-  long frame;  // the frame this state belongs to
-};
-
-class RunFile {
+class RunFile : public run::RunStore {
  public:
   // Opens for reading and writing. Throws std::runtime_error naming the path when it is not
   // an HDF5 file or not a squirmers run file (format version 1).
@@ -38,14 +34,12 @@ class RunFile {
   dynamics::PairTablePtr pair_table() const;
   long n() const { return n_; }
   long frames() const;               // complete frames (the shortest element)
-  std::optional<Restart> restart() const;
+  std::optional<run::Restart> restart() override;
 
-  void truncate(long frames);        // cut every element to `frames` rows
-  void append(const run::Frame& f);  // one row in every element present, then flush
-  void write_restart(const dynamics::Checkpoint& c, long frame);  // atomic (see above)
-  // The step dt of the scene from now on (a resume with another step), then flush. Written
-  // after a restart state with the integrator started afresh, which suits either step.
-  void write_dt(double dt);
+  void truncate(long frames) override;
+  void append(const run::Frame& f) override;
+  void write_restart(const dynamics::Checkpoint& c, long frame) override;  // atomic (see above)
+  void write_dt(double dt) override;
 
  private:
   std::string path_;

@@ -25,6 +25,7 @@
 // Units a = μ = 1: stresses in μa³γ̇ (μa³B1 in still fluid), per particle.
 #pragma once
 
+#include <array>
 #include <memory>
 
 #include "squirmers/dynamics/force_balance.hpp"
@@ -33,6 +34,24 @@ namespace squirmers::stress {
 
 // (N, 9): row i is particle i's 3×3 tensor, row-major (entry (a, b) at 3a + b).
 using RowMatX9 = Eigen::Matrix<double, Eigen::Dynamic, 9, Eigen::RowMajor>;
+
+inline constexpr int kNumPieces = 7;  // order of ParticleStress: strain … drag_torque
+// The pieces' names in that order (Python squirmers.stress.PIECES, run files' stress_pieces).
+inline constexpr std::array<const char*, kNumPieces> kPieceNames = {
+    "strain", "drag_shear", "elastic", "squirm", "drag_squirm", "torque", "drag_torque"};
+
+// The paper's three contributions (figures 15, 27, 28) as the pieces each sums (indices into
+// kPieceNames), and the stresslet S: every piece but S' (torque) and J (elastic).
+struct PieceSum {
+  const char* name;
+  std::array<bool, kNumPieces> has;
+};
+inline constexpr std::array<PieceSum, 3> kContributions = {{
+    {"shearing", {true, true, true, false, false, false, false}},
+    {"squirming", {false, false, false, true, true, false, false}},
+    {"bottom_heaviness", {false, false, false, false, false, true, true}},
+}};
+inline constexpr PieceSum kStresslet = {"stresslet", {true, true, false, true, true, false, true}};
 
 // The seven pieces of H, each (N, 9). The three contributions are sums of them.
 struct ParticleStress {
@@ -46,10 +65,21 @@ struct ParticleStress {
   core::RowMatX3 U, W;    // U*, Ω* (N, 3): the sums of the three parts
   double min_gap = 0.0;   // smallest surface gap of the listed pairs (∞ if none)
 
-  RowMatX9 shearing() const { return strain + drag_shear + elastic; }
-  RowMatX9 squirming() const { return squirm + drag_squirm; }
-  RowMatX9 bottom_heaviness() const { return torque + drag_torque; }
-  RowMatX9 stresslet() const { return strain + drag_shear + squirm + drag_squirm + drag_torque; }
+  // Piece k in kPieceNames order.
+  const RowMatX9& piece(int k) const {
+    const RowMatX9* p[kNumPieces] = {&strain, &drag_shear, &elastic, &squirm, &drag_squirm, &torque, &drag_torque};
+    return *p[k];
+  }
+  RowMatX9 sum(const PieceSum& s) const {
+    RowMatX9 out = RowMatX9::Zero(strain.rows(), 9);
+    for (int k = 0; k < kNumPieces; ++k)
+      if (s.has[k]) out += piece(k);
+    return out;
+  }
+  RowMatX9 shearing() const { return sum(kContributions[0]); }
+  RowMatX9 squirming() const { return sum(kContributions[1]); }
+  RowMatX9 bottom_heaviness() const { return sum(kContributions[2]); }
+  RowMatX9 stresslet() const { return sum(kStresslet); }
   RowMatX9 total() const { return shearing() + squirming() + bottom_heaviness(); }
 };
 

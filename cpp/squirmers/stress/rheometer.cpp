@@ -9,9 +9,7 @@ namespace squirmers::stress {
 
 Eigen::Matrix<double, kNumPieces, 9, Eigen::RowMajor> average_pieces(const ParticleStress& s) {
   Eigen::Matrix<double, kNumPieces, 9, Eigen::RowMajor> m;
-  const RowMatX9* p[kNumPieces] = {&s.strain, &s.drag_shear, &s.elastic, &s.squirm,
-                                   &s.drag_squirm, &s.torque, &s.drag_torque};
-  for (int k = 0; k < kNumPieces; ++k) m.row(k) = p[k]->colwise().mean();
+  for (int k = 0; k < kNumPieces; ++k) m.row(k) = s.piece(k).colwise().mean();
   return m;
 }
 

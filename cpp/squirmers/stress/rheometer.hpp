@@ -12,8 +12,6 @@
 
 namespace squirmers::stress {
 
-inline constexpr int kNumPieces = 7;  // order of ParticleStress: strain … drag_torque
-
 // Samples of one run. M samples, K kept states.
 struct RheologyRecord {
   std::vector<double> t;            // (M) sample times
