@@ -75,7 +75,7 @@ def main() -> None:
             s = Scene(n=64, c=0.1, Sq=1.0, beta=5.0, J_sh=1e-2, alpha2=1000.0, seed=seed,
                       hydrodynamics=args.hydrodynamics, **kw)
             hxy, rh, sec, msg = run(s, args.t_end, db)
-            reached = rh.state[2]
+            reached = rh.state.t
             mean = f"{hxy.mean():9.4f} {block_error(hxy):6.3f}" if len(hxy) else f"{'-':>9} {'-':>6}"
             note = f"stopped: {msg[:120]}" if msg else ""
             rejected = rh.rejected_steps

@@ -74,7 +74,7 @@ def main() -> None:
         kw = dict(integrator=scheme, dt=knob) if scheme == "ab4" else dict(
             integrator="dopri5", tol=knob, dt=1e-3)
         hxy, rh, sec, msg, t = run(scene(args.seed, **kw), args.t_end, db)
-        reached = rh.state[2]
+        reached = rh.state.t
         mean = f"{hxy.mean():10.5f}" if len(hxy) else f"{'-':>10}"
         note = f"failed near t = {t:.1f}: {msg[:110]}" if msg else ""
         print(f"{scheme:>7} {knob:8.1e} {reached:8.3f} {rh.evaluations:7d} "

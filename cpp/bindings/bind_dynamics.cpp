@@ -122,13 +122,13 @@ void bind_dynamics(py::module_& m) {
   auto d = m.def_submodule("dynamics", "Scene, state and integrators (model.md §3, §9)");
 
   // Enumerations with the names of their core::Names tables (one source for the strings).
-  bind_names<DomainType>(d, "DomainType");
-  bind_names<FlowType>(d, "FlowType");
-  bind_names<InitialType>(d, "InitialType");
-  bind_names<IntegratorType>(d, "IntegratorType");
-  bind_names<hydrodynamics::SolverKind>(d, "SolverChoice");
-  bind_names<SquirmingChoice>(d, "SquirmingChoice");
-  bind_names<hydrodynamics::ModelKind>(d, "Hydrodynamics");
+  bind_names<DomainKind>(d, "DomainKind");
+  bind_names<FlowKind>(d, "FlowKind");
+  bind_names<InitialKind>(d, "InitialKind");
+  bind_names<IntegratorKind>(d, "IntegratorKind");
+  bind_names<hydrodynamics::SolverKind>(d, "SolverKind");
+  bind_names<SquirmingKind>(d, "SquirmingKind");
+  bind_names<hydrodynamics::ModelKind>(d, "ModelKind");
 
   // The scene's fields as properties, from the one field table (scene_fields.hpp): Python
   // values in, checked by the field's kind, and out.
@@ -138,7 +138,7 @@ void bind_dynamics(py::module_& m) {
       .def_property_readonly("side", &Scene::side)
       .def_property_readonly("B1", &Scene::B1)
       .def_property_readonly("B2", &Scene::B2)
-      .def_property_readonly("torque", &Scene::gravity_torque)
+      .def_property_readonly("gravity_torque", &Scene::gravity_torque)
       .def_property_readonly("alpha1", &Scene::alpha1)
       .def_property_readonly("uses_pair_table", &Scene::uses_pair_table);
   for (const SceneField& f : scene_fields())
@@ -187,8 +187,20 @@ void bind_dynamics(py::module_& m) {
              const State st = s.state();
              return py::make_tuple(st.x, st.e, st.t, st.step, st.offset);
            })
-      .def("set_state", &Simulation::set_state, py::arg("positions").noconvert(),
-           py::arg("orientations").noconvert(), py::arg("t"))
+      .def(
+          "set_state",
+          [](Simulation& s, const py::object& x, const py::object& e, double t) {
+            // Arrays converted as the scene's explicit start is (field kind Rows), then the
+            // engine's checks (check_explicit_state, overlaps).
+            auto rows = [](const char* name, const py::object& v) {
+              const FieldValue f = field_from_python(scene_field(name), v);
+              if (std::holds_alternative<std::monostate>(f))
+                throw std::invalid_argument(std::string(name) + " must have shape (n, 3), got None");
+              return std::get<core::RowMatX3>(f);
+            };
+            s.set_state(rows("positions", x), rows("orientations", e), t);
+          },
+          py::arg("positions"), py::arg("orientations"), py::arg("t"))
       .def("wrapped_positions", &Simulation::wrapped_positions)
       .def(
           "velocities",

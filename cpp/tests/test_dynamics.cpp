@@ -37,7 +37,7 @@ Scene one_body(double Sq, const Vec3& x0, const Vec3& e0) {
   s.n = 1;
   s.c = 0.01;
   s.Sq = Sq;
-  s.initial = InitialType::Explicit;
+  s.initial = InitialKind::Explicit;
   s.positions = x0.transpose();
   s.orientations = e0.transpose();
   return s;
@@ -69,7 +69,7 @@ TEST(Scene, ValidationNamesTheKey) {
             std::string::npos);
   EXPECT_NE(bad([](Scene& s) { s.J_sh = 1e-2; s.J_sq = 1.0; }).find("at most one"),
             std::string::npos);
-  EXPECT_NE(bad([](Scene& s) { s.initial = InitialType::Lattice; s.n = 10; }).find("perfect cube"),
+  EXPECT_NE(bad([](Scene& s) { s.initial = InitialKind::Lattice; s.n = 10; }).find("perfect cube"),
             std::string::npos);
   EXPECT_NE(bad([](Scene& s) { s.cutoff = 8.0; }).find("cutoff must lie in (2, L/2"),
             std::string::npos);
@@ -83,13 +83,13 @@ TEST(Scene, ValidationNamesTheKey) {
             "gravity must be a finite non-zero vector, got (nan, 0, -1)");
   EXPECT_EQ(bad([](Scene& s) { s.n = 0; }), "n must lie in [1, 10000000], got 0");
   // A lattice start realises c < π/6 only (simple cubic close packing).
-  EXPECT_EQ(bad([](Scene& s) { s.initial = InitialType::Lattice; s.n = 8; s.c = 0.53; }),
+  EXPECT_EQ(bad([](Scene& s) { s.initial = InitialKind::Lattice; s.n = 8; s.c = 0.53; }),
             "c must be < pi/6 = 0.5235987756 (simple cubic close packing) for a lattice start, "
             "got 0.53");
-  EXPECT_EQ(bad([](Scene& s) { s.initial = InitialType::Lattice; s.n = 8; s.c = 0.52; }), "");
+  EXPECT_EQ(bad([](Scene& s) { s.initial = InitialKind::Lattice; s.n = 8; s.c = 0.52; }), "");
   EXPECT_EQ(bad([](Scene& s) {
               s.n = 2;
-              s.initial = InitialType::Explicit;
+              s.initial = InitialKind::Explicit;
               s.positions = RowMatX3::Zero(2, 3);
               s.positions(1, 0) = 3.0;
               s.positions(1, 2) = -INFINITY;
@@ -334,7 +334,7 @@ TEST(Integrators, AdaptiveMeetsItsTolerance) {
   double previous = INFINITY;
   for (double tol : {1e-5, 1e-7, 1e-9}) {
     Scene s = relaxation_scene();
-    s.integrator = IntegratorType::DoPri5;
+    s.integrator = IntegratorKind::DoPri5;
     s.tol = tol;
     s.dt = 0.1;
     Simulation sim = make(s);
@@ -408,7 +408,7 @@ TEST(Integrators, RosenbrockWRestartsBitForBit) {
   // The memory (next step, f at the state) continues exactly as if the run had not stopped.
   // A wrong memory is refused.
   Scene s = relaxation_scene();
-  s.integrator = IntegratorType::RosW;
+  s.integrator = IntegratorKind::RosW;
   s.tol = 1e-6;
   s.dt = 0.05;
   // Runs advance frame by frame (each frame's end clamps a step): both stop at t = 1.
@@ -438,8 +438,8 @@ Scene head_on() {
   s.n = 2;
   s.Sq = INFINITY;
   s.J_sq = 0.0;  // no repulsion
-  s.domain = DomainType::Unbounded;
-  s.initial = InitialType::Explicit;
+  s.domain = DomainKind::Unbounded;
+  s.initial = InitialKind::Explicit;
   s.positions.resize(2, 3);
   s.positions << -2, 0, 0, 2, 0, 0;
   s.orientations.resize(2, 3);
@@ -479,7 +479,7 @@ TEST(Guards, AdaptiveRetriesUpToContactThenStops) {
   // No repulsion: contact is unavoidable. The adaptive scheme shrinks the step towards the
   // contact time and stops when the step underflows (1e-12 relative).
   Scene s = head_on();
-  s.integrator = IntegratorType::DoPri5;
+  s.integrator = IntegratorKind::DoPri5;
   s.dt = 0.1;
   Simulation sim = make(s);
   const std::string msg = message_of([&] { sim.advance(3.0, 1); });

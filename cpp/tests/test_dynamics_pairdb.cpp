@@ -19,7 +19,7 @@ using core::RowMatX3;
 using core::Vec3;
 using dynamics::Scene;
 using dynamics::Simulation;
-using dynamics::SquirmingChoice;
+using dynamics::SquirmingKind;
 
 namespace {
 // Two squirmers in still fluid, unbounded, no gravity or repulsion: the right-hand side of
@@ -27,11 +27,11 @@ namespace {
 Scene pair_scene(const Vec3& x2) {
   Scene s;
   s.n = 2;
-  s.domain = dynamics::DomainType::Unbounded;
+  s.domain = dynamics::DomainKind::Unbounded;
   s.Sq = INFINITY;
   s.beta = 5.0;
   s.J_sq = 0.0;  // no repulsion
-  s.initial = dynamics::InitialType::Explicit;
+  s.initial = dynamics::InitialKind::Explicit;
   s.positions.resize(2, 3);
   s.positions.row(0) << 0.1, -0.2, 0.3;
   s.positions.row(1) = s.positions.row(0) + x2.transpose();
@@ -71,7 +71,7 @@ TEST(PairDBScene, ForceBalanceGetsThePairMomentsOfTheTable) {
     }
     // The solitary choice ignores the table: F = 4π B1 e, no torque.
     Scene sol = s;
-    sol.squirming = SquirmingChoice::Solitary;
+    sol.squirming = SquirmingKind::Solitary;
     Simulation solitary(sol, table);
     solitary.velocities(U, W);
     for (int i = 0; i < 2; ++i)
@@ -95,9 +95,9 @@ TEST(PairDBScene, NeedsATableOnlyWhenItSquirms) {
   EXPECT_FALSE(s.uses_pair_table());
   EXPECT_NO_THROW(Simulation{s});
   s.Sq = 1.0;
-  s.squirming = SquirmingChoice::Solitary;
+  s.squirming = SquirmingKind::Solitary;
   EXPECT_NO_THROW(Simulation{s});
-  EXPECT_STREQ(core::name(SquirmingChoice::PairDB), "pairdb");
+  EXPECT_STREQ(core::name(SquirmingKind::PairDB), "pairdb");
 }
 
 TEST(PairDBScene, ContentHashIsTheSha256OfTheArrays) {
@@ -162,6 +162,7 @@ TEST(GapJacobian, ManyBodyTermsFollowTheEngineInAThreeSphereCluster) {
   Scene s = pair_scene(2.0001 * d);
   s.n = 3;
   s.Sq = 0.0;
+  s.J_sq.reset();  // pair_scene's no-repulsion key is the still-fluid one
   s.J_sh = 1e-2;
   s.alpha2 = 1000.0;
   s.positions.conservativeResize(3, 3);

@@ -30,7 +30,7 @@ hydrodynamics::ResistanceScalars smooth_functions(double s) {
   return f;
 }
 
-Scene explicit_scene(const RowMatX3& x, const RowMatX3& e, double Sq, DomainType domain,
+Scene explicit_scene(const RowMatX3& x, const RowMatX3& e, double Sq, DomainKind domain,
                      double c = 0.01) {
   Scene s;
   s.n = static_cast<int>(x.rows());
@@ -38,7 +38,7 @@ Scene explicit_scene(const RowMatX3& x, const RowMatX3& e, double Sq, DomainType
   s.Sq = Sq;
   (std::isfinite(Sq) ? s.J_sh : s.J_sq) = 0.0;  // no repulsion
   s.domain = domain;
-  s.initial = InitialType::Explicit;
+  s.initial = InitialKind::Explicit;
   s.positions = x;
   s.orientations = e;
   return s;
@@ -74,7 +74,7 @@ TEST(Pairs, RelativeVelocityIsBatchelorGreen) {
     x.row(0) = Vec3(0.3, -0.2, 0.1).transpose();
     x.row(1) = x.row(0) + s * d.transpose();
     e << 1, 0, 0, 0, 1, 0;
-    Simulation sim = make(explicit_scene(x, e, 0.0, DomainType::Unbounded), smooth_functions);
+    Simulation sim = make(explicit_scene(x, e, 0.0, DomainKind::Unbounded), smooth_functions);
     RowMatX3 U, W;
     sim.velocities(U, W);
     double A, B;
@@ -134,13 +134,13 @@ TEST(Pairs, PairAcrossLeesEdwardsBoundaryIsItsMinimumImage) {
   RowMatX3 x(2, 3), e(2, 3);
   x << 5.0, L - 1.0, 5.0, 5.0 + 0.4 - delta, 1.5, 5.3;
   e << 0.6, 0.8, 0, 0, 0.6, 0.8;
-  Scene s = explicit_scene(x, e, 1.0, DomainType::Periodic);
+  Scene s = explicit_scene(x, e, 1.0, DomainKind::Periodic);
   s.beta = 1.0;
   Simulation box = make(s);
   box.set_state(x, e, t);
   RowMatX3 xu(2, 3);
   xu << 5.0, L - 1.0, 5.0, 5.4, L + 1.5, 5.3;
-  Simulation free = make(explicit_scene(xu, e, 1.0, DomainType::Unbounded));
+  Simulation free = make(explicit_scene(xu, e, 1.0, DomainKind::Unbounded));
   RowMatX3 U0, W0, U1, W1;
   box.velocities(U0, W0);
   free.velocities(U1, W1);
@@ -154,9 +154,9 @@ TEST(Pairs, LargeBoxIsTheUnboundedAnswer) {
   // periodic answer equals the unbounded one (the method has no other images).
   // The random cloud fills a cube of side 14.9 (c = 0.02); boxes with L/2 = 34.7 and 43.7.
   Scene su = dense_random_scene(16, 0.02, 5);
-  su.domain = DomainType::Unbounded;
+  su.domain = DomainKind::Unbounded;
   const State st = make(su).state();
-  su.initial = InitialType::Explicit;
+  su.initial = InitialKind::Explicit;
   su.positions = st.x;
   su.orientations = st.e;
   Simulation free = make(su);
@@ -164,7 +164,7 @@ TEST(Pairs, LargeBoxIsTheUnboundedAnswer) {
   free.velocities(Uf, Wf);
   for (double c : {2e-4, 1e-4}) {
     Scene sp = su;
-    sp.domain = DomainType::Periodic;
+    sp.domain = DomainKind::Periodic;
     sp.c = c;
     sp.positions = st.x.rowwise() + Vec3::Constant(0.25 * sp.side()).transpose();
     Simulation per = make(sp);
@@ -205,7 +205,7 @@ TEST(Pairs, AdamsBashforthFourthOrderOnTwoBodies) {
   RowMatX3 x(2, 3), e(2, 3);
   x << 0, 0, 0, 2.6, 1.2, 0.4;
   e << 0.6, 0.8, 0, 0, -0.6, 0.8;
-  Scene s = explicit_scene(x, e, 0.3, DomainType::Unbounded);
+  Scene s = explicit_scene(x, e, 0.3, DomainKind::Unbounded);
   s.beta = 1.0;
   s.G_bh = 2.0;
   s.gravity = Vec3(0, -1, 0);

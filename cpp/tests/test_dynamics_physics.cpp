@@ -83,9 +83,9 @@ TEST(Physics, EveryPairResistanceIsIndefiniteAndSolvedByLU) {
   s.c = 0.3;
   s.Sq = 1.0;
   s.beta = 5.0;
-  s.squirming = SquirmingChoice::Solitary;  // the LU fallback is what is tested here
+  s.squirming = SquirmingKind::Solitary;  // the LU fallback is what is tested here
   s.J_sh = 0.0;                             // no repulsion
-  s.initial = InitialType::Explicit;
+  s.initial = InitialKind::Explicit;
   s.positions = c.x;
   s.orientations = c.e;
   Simulation sim(s);
@@ -198,8 +198,8 @@ TEST(Physics, TwoInertSpheresInShearFollowBatchelorGreen) {
     s.n = 2;
     s.Sq = 0.0;
     s.J_sh = 0.0;  // no repulsion
-    s.domain = DomainType::Unbounded;
-    s.initial = InitialType::Explicit;
+    s.domain = DomainKind::Unbounded;
+    s.initial = InitialKind::Explicit;
     s.positions.resize(2, 3);
     s.positions.row(0) = (-0.5 * r0).transpose();
     s.positions.row(1) = (0.5 * r0).transpose();

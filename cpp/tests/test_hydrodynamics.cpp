@@ -59,7 +59,7 @@ dynamics::Scene dilute_squirmers() {
   sc.c = 0.01;  // L = 15: spheres far apart, every pair beyond the model's range
   sc.Sq = 1.0;
   sc.beta = 5.0;
-  sc.squirming = dynamics::SquirmingChoice::Solitary;
+  sc.squirming = dynamics::SquirmingKind::Solitary;
   sc.J_sh = 0.0;  // no repulsion
   sc.initial_min_gap = 2.0;
   sc.dt = 1e-3;

@@ -11,8 +11,8 @@
 using namespace squirmers;
 
 namespace {
-dynamics::Scene tiny(dynamics::IntegratorType integrator,
-                     dynamics::SquirmingChoice squirming = dynamics::SquirmingChoice::Solitary) {
+dynamics::Scene tiny(dynamics::IntegratorKind integrator,
+                     dynamics::SquirmingKind squirming = dynamics::SquirmingKind::Solitary) {
   dynamics::Scene s;
   s.squirming = squirming;
   s.n = 8;
@@ -47,7 +47,7 @@ void expect_same(const run::Frame& a, const run::Frame& b) {
 }  // namespace
 
 class RestartTest
-    : public ::testing::TestWithParam<std::tuple<dynamics::IntegratorType, dynamics::SquirmingChoice>> {};
+    : public ::testing::TestWithParam<std::tuple<dynamics::IntegratorKind, dynamics::SquirmingKind>> {};
 
 TEST_P(RestartTest, ContinuingFromACheckpointRepeatsTheRunBitForBit) {
   const auto scene = tiny(std::get<0>(GetParam()), std::get<1>(GetParam()));
@@ -75,31 +75,31 @@ TEST_P(RestartTest, ContinuingFromACheckpointRepeatsTheRunBitForBit) {
 
 INSTANTIATE_TEST_SUITE_P(
     Integrators, RestartTest,
-    ::testing::Combine(::testing::Values(dynamics::IntegratorType::AB4, dynamics::IntegratorType::DoPri5),
-                       ::testing::Values(dynamics::SquirmingChoice::Solitary,
-                                         dynamics::SquirmingChoice::PairDB)),
+    ::testing::Combine(::testing::Values(dynamics::IntegratorKind::AB4, dynamics::IntegratorKind::DoPri5),
+                       ::testing::Values(dynamics::SquirmingKind::Solitary,
+                                         dynamics::SquirmingKind::PairDB)),
     [](const auto& info) {
       return std::string(core::name(std::get<0>(info.param))) + "_" +
              core::name(std::get<1>(info.param));
     });
 
 TEST(Runner, PairDBSceneUsesTheTableAndNamesItsIdentity) {
-  const auto scene = tiny(dynamics::IntegratorType::AB4, dynamics::SquirmingChoice::PairDB);
+  const auto scene = tiny(dynamics::IntegratorKind::AB4, dynamics::SquirmingKind::PairDB);
   const auto table = synthetic_table();
   EXPECT_THROW(run::Runner(scene, short_run()), std::invalid_argument);  // no table
   run::Runner pair(scene, short_run(), table);
-  run::Runner solitary(tiny(dynamics::IntegratorType::AB4), short_run(), table);
+  run::Runner solitary(tiny(dynamics::IntegratorKind::AB4), short_run(), table);
   pair.next_frame();
   solitary.next_frame();
   // The pair corrections change the motion: after one frame the states differ.
   EXPECT_GT((pair.next_frame().x - solitary.next_frame().x).cwiseAbs().maxCoeff(), 1e-6);
   EXPECT_EQ(run::squirming_identity(scene, table->content_hash()),
             "pairdb sha256:" + table->content_hash());
-  EXPECT_EQ(run::squirming_identity(tiny(dynamics::IntegratorType::AB4), "x"), "solitary");
+  EXPECT_EQ(run::squirming_identity(tiny(dynamics::IntegratorKind::AB4), "x"), "solitary");
 }
 
 TEST(Runner, FramesAreAtWholeIntervalsAndImagesUnwrapThePositions) {
-  run::Runner r(tiny(dynamics::IntegratorType::AB4), short_run());
+  run::Runner r(tiny(dynamics::IntegratorKind::AB4), short_run());
   while (!r.done()) {
     const run::Frame f = r.next_frame();
     // t_k = t0 + n·dt exactly in the integrator; k·interval agrees to round-off of n·dt.
@@ -117,7 +117,7 @@ TEST(Runner, FramesAreAtWholeIntervalsAndImagesUnwrapThePositions) {
 }
 
 TEST(Settings, RejectsBadValuesNamingTheKey) {
-  const auto scene = tiny(dynamics::IntegratorType::AB4);
+  const auto scene = tiny(dynamics::IntegratorKind::AB4);
   auto expect_message = [&](run::Settings s, const char* key) {
     try {
       s.validate(scene);
@@ -148,7 +148,7 @@ TEST(Runner, RestoreStateGoesOnWithAnotherStep) {
   // A resume with a smaller step (after a stop): the restart state of frame 2 at dt = 0.01,
   // continued at dt = 0.005 with the integrator started afresh (the AB4 history of the
   // old step would be wrong for the new one).
-  auto scene = tiny(dynamics::IntegratorType::AB4);
+  auto scene = tiny(dynamics::IntegratorKind::AB4);
   run::Runner first(scene, short_run());
   for (int k = 0; k <= 2; ++k) first.next_frame();
   const dynamics::Checkpoint c = first.simulation().checkpoint();
@@ -173,11 +173,11 @@ TEST(Runner, RestoreStateGoesOnWithAnotherStep) {
 }
 
 TEST(Runner, RestoreRejectsAForeignCheckpoint) {
-  run::Runner a(tiny(dynamics::IntegratorType::AB4), short_run());
+  run::Runner a(tiny(dynamics::IntegratorKind::AB4), short_run());
   a.next_frame();
   a.next_frame();
   auto c = a.simulation().checkpoint();
-  run::Runner b(tiny(dynamics::IntegratorType::DoPri5), short_run());
+  run::Runner b(tiny(dynamics::IntegratorKind::DoPri5), short_run());
   EXPECT_THROW(b.restore(c, 1), std::invalid_argument);
   c.state.x.conservativeResize(4, 3);
   EXPECT_THROW(a.restore(c, 1), std::invalid_argument);

@@ -22,23 +22,23 @@ Scene every_field_changed() {
   Scene s;
   s.n = 2;
   s.c = 0.05;
-  s.domain = dynamics::DomainType::Unbounded;
-  s.flow = dynamics::FlowType::PlanarExtension;
+  s.domain = dynamics::DomainKind::Unbounded;
+  s.flow = dynamics::FlowKind::PlanarExtension;
   s.Sq = 2.0;
   s.beta = -1.5;
-  s.squirming = dynamics::SquirmingChoice::Solitary;
+  s.squirming = dynamics::SquirmingKind::Solitary;
   s.G_bh = 3.0;
   s.gravity = core::Vec3(0.0, -1.0, 0.0);
   s.J_sq = 0.25;
   s.alpha2 = 500.0;
   s.seed = 17;
-  s.initial = dynamics::InitialType::Explicit;
+  s.initial = dynamics::InitialKind::Explicit;
   s.initial_min_gap = 0.5;
   s.positions.resize(2, 3);
   s.positions << 0, 0, 0, 4, 0, 0;
   s.orientations.resize(2, 3);
   s.orientations << 1, 0, 0, 0, 1, 0;
-  s.integrator = dynamics::IntegratorType::DoPri5;
+  s.integrator = dynamics::IntegratorKind::DoPri5;
   s.dt = 2e-3;
   s.tol = 1e-7;
   s.solver = hydrodynamics::SolverKind::Dense;
@@ -186,7 +186,7 @@ class MemoryStore : public run::RunStore {
 Scene small_run_scene() {
   Scene s;
   s.n = 8;
-  s.squirming = dynamics::SquirmingChoice::Solitary;
+  s.squirming = dynamics::SquirmingKind::Solitary;
   s.seed = 3;
   s.dt = 0.01;
   return s;

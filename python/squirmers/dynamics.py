@@ -46,7 +46,32 @@ class Trajectory:
     min_gap: np.ndarray
 
 
-class Simulation:
+class _EngineCounters:
+    """What an engine has seen so far (Simulation, stress.Rheometer: ``_cpp_obj`` holds the
+    C++ engine): its state, the smallest gap, the force balance solves, rejected steps."""
+
+    @property
+    def state(self) -> State:
+        x, e, t, step, offset = self._cpp_obj.state()
+        return State(x, e, t, step, offset)
+
+    @property
+    def min_gap_seen(self) -> float:
+        """Smallest surface gap of any accepted state so far (inf if no pairs)."""
+        return self._cpp_obj.min_gap_seen
+
+    @property
+    def evaluations(self) -> int:
+        """Right-hand-side evaluations (force balance solves) so far."""
+        return self._cpp_obj.evaluations
+
+    @property
+    def rejected_steps(self) -> int:
+        """Steps the adaptive integrators rejected and retried."""
+        return self._cpp_obj.rejected_steps
+
+
+class Simulation(_EngineCounters):
     """A scene and its state, advanced by the scene's integrator.
 
     Results are bit-for-bit reproducible for a given scene, seed and build.
@@ -67,20 +92,10 @@ class Simulation:
     def scene(self) -> Scene:
         return self._scene.copy()
 
-    @property
-    def state(self) -> State:
-        x, e, t, step, offset = self._cpp_obj.state()
-        return State(x, e, t, step, offset)
-
     def set_state(self, positions, orientations, t: float | None = None) -> None:
         """Set positions (N, 3), orientations (N, 3; normalised here) and time (default:
         keep the current time). The multistep history is restarted."""
-        x = np.ascontiguousarray(positions, dtype=np.float64)
-        e = np.ascontiguousarray(orientations, dtype=np.float64)
-        for name, a in (("positions", x), ("orientations", e)):
-            if a.ndim != 2 or a.shape[1] != 3:
-                raise ValueError(f"{name} must have shape (N, 3), got {a.shape}")
-        self._cpp_obj.set_state(x, e, self.state.t if t is None else float(t))
+        self._cpp_obj.set_state(positions, orientations, self.state.t if t is None else float(t))
 
     def wrapped_positions(self) -> np.ndarray:
         """(N, 3) images of the positions inside [0, L)^3 (periodic domain)."""
@@ -103,20 +118,6 @@ class Simulation:
         takes whole steps only."""
         t, step, x, e, gap = self._cpp_obj.advance(float(t_end), int(record_every))
         return Trajectory(t, step, x, e, gap)
-
-    @property
-    def min_gap_seen(self) -> float:
-        """Smallest surface gap of any accepted state so far (inf if no pairs)."""
-        return self._cpp_obj.min_gap_seen
-
-    @property
-    def evaluations(self) -> int:
-        """Right-hand-side evaluations (force balance solves) so far."""
-        return self._cpp_obj.evaluations
-
-    @property
-    def rejected_steps(self) -> int:
-        return self._cpp_obj.rejected_steps
 
     def timings(self) -> dict:
         """Seconds in pair search, assembly and solve; the number of solves (calls), CG

@@ -23,6 +23,7 @@ import json
 import numpy as np
 
 from . import _core
+from .dynamics import _EngineCounters
 from .scene import Scene
 
 PIECES = tuple(_core.stress.PIECES)
@@ -133,7 +134,8 @@ def static_rheology(scene: Scene, positions=None, orientations=None, t: float = 
     if positions is None:
         if orientations is not None:
             raise ValueError("orientations given without positions")
-        x, e, t, _, _ = Rheometer(scene).state
+        state = Rheometer(scene).state
+        x, e, t = state.positions, state.orientations, state.t
     else:
         x, e = positions, orientations
     p = StressEvaluator(scene, factorisation)(x, e, t)
@@ -193,7 +195,7 @@ class RheologyRecord:
                                                          "orientations")))
 
 
-class Rheometer:
+class Rheometer(_EngineCounters):
     """A Simulation of ``scene`` with the stress sampled during the run. Squirming: the
     scene's ``squirming``: ``pairdb`` the pairwise superposition of squirming.md §3 over
     the 22 functions of ``database`` (None: the shipped file; forces, torques and
@@ -222,23 +224,6 @@ class Rheometer:
         """ParticleStress of the current state."""
         return _from_dict(self._cpp_obj.evaluate_now())
 
-    @property
-    def state(self):
-        """(positions, orientations, t, step, offset) of the current state."""
-        return self._cpp_obj.state()
-
-    @property
-    def min_gap_seen(self) -> float:
-        return self._cpp_obj.min_gap_seen
-
-    @property
-    def evaluations(self) -> int:
-        return self._cpp_obj.evaluations
-
-    @property
-    def rejected_steps(self) -> int:
-        """Steps the adaptive integrators rejected and retried."""
-        return self._cpp_obj.rejected_steps
 
 
 __all__ = ["CONTRIBUTIONS", "PIECES", "ParticleStress", "Rheometer", "RheologyRecord",

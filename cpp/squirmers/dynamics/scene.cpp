@@ -56,41 +56,39 @@ void Scene::validate() const {
   }
   require_greater("alpha2", alpha2, 0.0);
   require_nonneg("initial_min_gap", initial_min_gap);
-  if (initial == InitialType::Lattice && cube_root(n) < 0)
+  if (initial == InitialKind::Lattice && cube_root(n) < 0)
     throw std::invalid_argument(concat("n must be a perfect cube for a lattice start, got ", n));
-  if (initial == InitialType::Lattice && !(c < kLatticePacking))
+  if (initial == InitialKind::Lattice && !(c < kLatticePacking))
     throw std::invalid_argument(concat("c must be < pi/6 = ", kLatticePacking,
                                        " (simple cubic close packing) for a lattice start, got ", c));
-  if (initial == InitialType::Explicit) {
-    if (positions.rows() != n)
-      throw std::invalid_argument(concat("positions must have shape (n, 3) = (", n, ", 3), got (",
-                                         positions.rows(), ", 3)"));
-    if (orientations.rows() != n)
-      throw std::invalid_argument(concat("orientations must have shape (n, 3) = (", n,
-                                         ", 3), got (", orientations.rows(), ", 3)"));
-    for (int i = 0; i < n; ++i)
-      if (!positions.row(i).allFinite())
-        throw std::invalid_argument(concat("positions[", i, "] must be finite, got (",
-                                           positions(i, 0), ", ", positions(i, 1), ", ",
-                                           positions(i, 2), ")"));
-    for (int i = 0; i < n; ++i)
-      if (!orientations.row(i).allFinite() || !(orientations.row(i).norm() > 0.0))
-        throw std::invalid_argument(concat("orientations[", i, "] must be finite and non-zero, got (",
-                                           orientations(i, 0), ", ", orientations(i, 1), ", ",
-                                           orientations(i, 2), ")"));
-  }
-  if (flow == FlowType::PlanarExtension && domain == DomainType::Periodic)
+  if (initial == InitialKind::Explicit) check_explicit_state(n, positions, orientations);
+  if (flow == FlowKind::PlanarExtension && domain == DomainKind::Periodic)
     throw std::invalid_argument(
         "flow 'planar-extension' needs domain 'unbounded': a periodic box that follows the extension "
         "(Kraynik–Reinelt) is not built yet");
   require_greater("dt", dt, 0.0);
   require_greater("tol", tol, 0.0);
-  model_spec().validate(domain == DomainType::Periodic ? 0.5 * side()
+  model_spec().validate(domain == DomainKind::Periodic ? 0.5 * side()
                                                        : std::numeric_limits<double>::infinity());
 }
 
+void check_explicit_state(int n, box::ConstRefX3 x, box::ConstRefX3 e) {
+  if (x.rows() != n)
+    throw std::invalid_argument(concat("positions must have shape (n, 3) = (", n, ", 3), got (", x.rows(), ", 3)"));
+  if (e.rows() != n)
+    throw std::invalid_argument(concat("orientations must have shape (n, 3) = (", n, ", 3), got (", e.rows(), ", 3)"));
+  for (int i = 0; i < n; ++i)
+    if (!x.row(i).allFinite())
+      throw std::invalid_argument(concat("positions[", i, "] must be finite, got (", x(i, 0), ", ", x(i, 1), ", ",
+                                         x(i, 2), ")"));
+  for (int i = 0; i < n; ++i)
+    if (!e.row(i).allFinite() || !(e.row(i).norm() > 0.0))
+      throw std::invalid_argument(concat("orientations[", i, "] must be finite and non-zero, got (", e(i, 0), ", ",
+                                         e(i, 1), ", ", e(i, 2), ")"));
+}
+
 bool Scene::sheared() const { return std::isfinite(Sq); }
-bool Scene::uses_pair_table() const { return squirming == SquirmingChoice::PairDB && Sq > 0.0; }
+bool Scene::uses_pair_table() const { return squirming == SquirmingKind::PairDB && Sq > 0.0; }
 double Scene::side() const { return box::cube_side(n, c); }
 double Scene::B1() const { return sheared() ? 1.5 * Sq : 1.0; }
 double Scene::B2() const { return beta * B1(); }
@@ -111,7 +109,7 @@ Scene Scene::with_explicit_repulsion() const {
 }
 
 box::Domain Scene::make_domain() const {
-  return domain == DomainType::Periodic
+  return domain == DomainKind::Periodic
              ? box::Domain::lees_edwards(side(), sheared() ? 1.0 : 0.0)
              : box::Domain::unbounded();
 }
@@ -119,7 +117,7 @@ box::Domain Scene::make_domain() const {
 forcing::Forcing Scene::forcing() const {
   forcing::Forcing f;
   const double rate = sheared() ? 1.0 : 0.0;
-  f.gradient = flow == FlowType::Shear ? forcing::simple_shear(rate) : forcing::planar_extension(rate);
+  f.gradient = flow == FlowKind::Shear ? forcing::simple_shear(rate) : forcing::planar_extension(rate);
   f.B1 = Sq > 0.0 ? B1() : 0.0;
   f.B2 = Sq > 0.0 ? B2() : 0.0;
   f.gravity_torque = gravity_torque();

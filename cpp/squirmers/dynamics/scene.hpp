@@ -27,30 +27,30 @@ namespace squirmers::dynamics {
 // The paper's repulsion α1 = 10⁻² on the flow's scale (§3), taken when a scene gives no J.
 constexpr double kBaselineRepulsion = 1e-2;
 
-enum class DomainType { Periodic, Unbounded };
+enum class DomainKind { Periodic, Unbounded };
 // The background flow at unit rate (forcing.hpp): simple shear, γ̇ = 1 (the paper's), or
 // planar extension, E∞ = diag(1, −1, 0) (ε̇ = 1; the unbounded domain only until the
 // Kraynik–Reinelt box exists; docs/extension.md).
-enum class FlowType { Shear, PlanarExtension };
-enum class InitialType { Random, Lattice, Explicit };
-enum class IntegratorType { AB4, DoPri5, RosW };
+enum class FlowKind { Shear, PlanarExtension };
+enum class InitialKind { Random, Lattice, Explicit };
+enum class IntegratorKind { AB4, DoPri5, RosW };
 // F_sq (model.md §3): PairDB, the paper's model, the pairwise superposition of the squirmer
 // pair database (squirming.md §3, forcing::PairSquirming over a pairdb::PairTable);
 // Solitary, no squirming interactions (forcing::SolitarySquirming; comparisons, tests).
-enum class SquirmingChoice { PairDB, Solitary };
+enum class SquirmingKind { PairDB, Solitary };
 
 struct Scene {
   // Particles and box. c sets the side L = (4πN/(3c))^(1/3) of the periodic cube, and of the
   // region filled by the random or lattice start in the unbounded domain.
   int n = 64;
   double c = 0.1;
-  DomainType domain = DomainType::Periodic;
-  FlowType flow = FlowType::Shear;
+  DomainKind domain = DomainKind::Periodic;
+  FlowKind flow = FlowKind::Shear;
   // Squirming: Sq = 2B1/(3aγ̇) ≥ 0, or +∞ for still fluid; β = B2/B1.
   double Sq = 1.0;
   double beta = 5.0;
   // The squirming model (dynamics/squirming_model.hpp); PairDB needs a table when Sq > 0.
-  SquirmingChoice squirming = SquirmingChoice::PairDB;
+  SquirmingKind squirming = SquirmingKind::PairDB;
   // Bottom-heaviness: at most one of G_bh (squirming scale, needs Sq > 0) and G_bh_shear
   // (G'_bh, shear scale, needs finite Sq); ĝ the direction of gravity (normalised here).
   std::optional<double> G_bh;
@@ -65,7 +65,7 @@ struct Scene {
   // simple cubic lattice (n a perfect cube; orientations random from the seed), or explicit
   // arrays (n × 3 positions and orientations; orientations are normalised).
   std::uint64_t seed = 0;
-  InitialType initial = InitialType::Random;
+  InitialKind initial = InitialKind::Random;
   double initial_min_gap = 0.01;
   core::RowMatX3 positions;
   core::RowMatX3 orientations;
@@ -73,7 +73,7 @@ struct Scene {
   // linearly implicit Rosenbrock–W ROS2 with the near-contact gap Jacobian (integrators.hpp,
   // gap_jacobian.hpp); the adaptive ones take the absolute error tolerance tol per step on
   // positions in a and orientations, and dt as the first trial step.
-  IntegratorType integrator = IntegratorType::AB4;
+  IntegratorKind integrator = IntegratorKind::AB4;
   // Default from benchmarks/results/pairdb_step.txt (docs/dynamics.md): the pair database's
   // near-contact squirming is stiff; dt = 1e-3 overlaps on the baseline scene, 5e-4 runs.
   double dt = 5e-4;
@@ -109,32 +109,37 @@ struct Scene {
 };
 
 
+// An explicit state's checks (Scene::validate for an explicit start, Simulation::set_state):
+// shapes (n, 3), finite positions, finite non-zero orientations; std::invalid_argument
+// naming the row otherwise.
+void check_explicit_state(int n, box::ConstRefX3 x, box::ConstRefX3 e);
+
 }  // namespace squirmers::dynamics
 
 namespace squirmers::core {
 template <>
-struct Names<dynamics::DomainType> {
+struct Names<dynamics::DomainKind> {
   static constexpr const char* key = "domain";
-  static constexpr std::array<std::pair<dynamics::DomainType, const char*>, 2> table{{{dynamics::DomainType::Periodic, "periodic"}, {dynamics::DomainType::Unbounded, "unbounded"}}};
+  static constexpr std::array<std::pair<dynamics::DomainKind, const char*>, 2> table{{{dynamics::DomainKind::Periodic, "periodic"}, {dynamics::DomainKind::Unbounded, "unbounded"}}};
 };
 template <>
-struct Names<dynamics::FlowType> {
+struct Names<dynamics::FlowKind> {
   static constexpr const char* key = "flow";
-  static constexpr std::array<std::pair<dynamics::FlowType, const char*>, 2> table{{{dynamics::FlowType::Shear, "shear"}, {dynamics::FlowType::PlanarExtension, "planar-extension"}}};
+  static constexpr std::array<std::pair<dynamics::FlowKind, const char*>, 2> table{{{dynamics::FlowKind::Shear, "shear"}, {dynamics::FlowKind::PlanarExtension, "planar-extension"}}};
 };
 template <>
-struct Names<dynamics::InitialType> {
+struct Names<dynamics::InitialKind> {
   static constexpr const char* key = "initial";
-  static constexpr std::array<std::pair<dynamics::InitialType, const char*>, 3> table{{{dynamics::InitialType::Random, "random"}, {dynamics::InitialType::Lattice, "lattice"}, {dynamics::InitialType::Explicit, "explicit"}}};
+  static constexpr std::array<std::pair<dynamics::InitialKind, const char*>, 3> table{{{dynamics::InitialKind::Random, "random"}, {dynamics::InitialKind::Lattice, "lattice"}, {dynamics::InitialKind::Explicit, "explicit"}}};
 };
 template <>
-struct Names<dynamics::IntegratorType> {
+struct Names<dynamics::IntegratorKind> {
   static constexpr const char* key = "integrator";
-  static constexpr std::array<std::pair<dynamics::IntegratorType, const char*>, 3> table{{{dynamics::IntegratorType::AB4, "ab4"}, {dynamics::IntegratorType::DoPri5, "dopri5"}, {dynamics::IntegratorType::RosW, "rosw"}}};
+  static constexpr std::array<std::pair<dynamics::IntegratorKind, const char*>, 3> table{{{dynamics::IntegratorKind::AB4, "ab4"}, {dynamics::IntegratorKind::DoPri5, "dopri5"}, {dynamics::IntegratorKind::RosW, "rosw"}}};
 };
 template <>
-struct Names<dynamics::SquirmingChoice> {
+struct Names<dynamics::SquirmingKind> {
   static constexpr const char* key = "squirming";
-  static constexpr std::array<std::pair<dynamics::SquirmingChoice, const char*>, 2> table{{{dynamics::SquirmingChoice::PairDB, "pairdb"}, {dynamics::SquirmingChoice::Solitary, "solitary"}}};
+  static constexpr std::array<std::pair<dynamics::SquirmingKind, const char*>, 2> table{{{dynamics::SquirmingKind::PairDB, "pairdb"}, {dynamics::SquirmingKind::Solitary, "solitary"}}};
 };
 }  // namespace squirmers::core

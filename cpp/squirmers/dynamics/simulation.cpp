@@ -45,13 +45,13 @@ Simulation::Simulation(Scene&& scene, std::unique_ptr<hydrodynamics::Model> mode
       min_gap_seen_(std::numeric_limits<double>::infinity()) {
   auto rhs = [this](const VectorXd& y, double t, VectorXd& f) { this->rhs(y, t, f); };
   switch (scene_.integrator) {
-    case IntegratorType::AB4:
+    case IntegratorKind::AB4:
       integrator_ = std::make_unique<AdamsBashforth4>(rhs, &Simulation::project, scene_.dt);
       break;
-    case IntegratorType::DoPri5:
+    case IntegratorKind::DoPri5:
       integrator_ = std::make_unique<DormandPrince54>(rhs, &Simulation::project, scene_.dt, scene_.tol);
       break;
-    case IntegratorType::RosW: {
+    case IntegratorKind::RosW: {
       auto gaps = std::make_shared<GapJacobian>(hydrodynamics::default_resistance(),
                                                 balance_.squirming_ptr(), balance_.forcing(),
                                                 kStiffGap);
@@ -72,14 +72,14 @@ Simulation::Simulation(Scene&& scene, std::unique_ptr<hydrodynamics::Model> mode
   }
   Configuration c;
   switch (scene_.initial) {
-    case InitialType::Random:
+    case InitialKind::Random:
       c = random_configuration(n_, scene_.side(), balance_.domain().periodic(), scene_.initial_min_gap,
                                scene_.seed);
       break;
-    case InitialType::Lattice:
+    case InitialKind::Lattice:
       c = lattice_configuration(n_, scene_.side(), scene_.seed);
       break;
-    case InitialType::Explicit:
+    case InitialKind::Explicit:
       c = {scene_.positions, scene_.orientations};
       break;
   }
@@ -98,20 +98,8 @@ State Simulation::state() const {
 }
 
 void Simulation::set_state(box::ConstRefX3 x, box::ConstRefX3 e, double t) {
-  if (x.rows() != n_)
-    throw std::invalid_argument(core::concat("positions must have shape (", n_, ", 3), got (",
-                                             x.rows(), ", 3)"));
-  if (e.rows() != n_)
-    throw std::invalid_argument(core::concat("orientations must have shape (", n_,
-                                             ", 3), got (", e.rows(), ", 3)"));
+  check_explicit_state(n_, x, e);
   core::require_finite("t", t);
-  for (int i = 0; i < n_; ++i)
-    if (!x.row(i).allFinite())
-      throw std::invalid_argument(core::concat("positions[", i, "] must be finite, got (", x(i, 0),
-                                               ", ", x(i, 1), ", ", x(i, 2), ")"));
-  for (int i = 0; i < n_; ++i)
-    if (!e.row(i).allFinite() || !(e.row(i).norm() > 0.0))
-      throw std::invalid_argument(core::concat("orientations[", i, "] must be finite and non-zero"));
   const GapInfo g = smallest_gap(balance_.domain().lattice(balance_.domain().offset(t)), x);
   if (!(g.gap > 0.0))
     throw std::invalid_argument(core::concat("positions: spheres ", g.i, " and ", g.j,

@@ -3,8 +3,8 @@
 //   SolitarySquirming — no squirming interactions: F_i = 4πμaB1 e_i, L_i = 0,
 //     S_i = 4πμa²B2 (e_i e_i − I/3) (model.md §2; exact for an isolated squirmer);
 //   PairSquirming — the pairwise superposition of squirming.md §3 over the 22 pair
-//     functions of squirming.md §1, taken from any provider (the pair database of a later
-//     issue plugs in here; until it exists the engine runs with SolitarySquirming).
+//     functions of squirming.md §1, taken from any provider (the engine's: the pair
+//     database, pairdb::PairTable; scene squirming = "pairdb").
 // Units a = μ = 1: forces in μaB, torques and stresslets in μa²B.
 #pragma once
 

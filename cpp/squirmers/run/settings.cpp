@@ -23,7 +23,7 @@ void Settings::validate(const dynamics::Scene& scene) const {
   core::require_in("average_from", average_from, 0.0, t_end);
   if (restart_every < 1)
     throw std::invalid_argument(core::concat("restart_every must be >= 1, got ", restart_every));
-  if (scene.integrator == dynamics::IntegratorType::AB4 && !whole(frame_interval / scene.dt))
+  if (scene.integrator == dynamics::IntegratorKind::AB4 && !whole(frame_interval / scene.dt))
     throw std::invalid_argument(core::concat("frame_interval must be a whole number of steps dt = ",
                                              scene.dt, " (fixed-step ab4), got ", frame_interval));
 }
