@@ -9,7 +9,8 @@ the data of the pair database's Richardson-corrected Y values and near-contact f
 
 Usage: OMP_NUM_THREADS=1 python benchmarks/bem_levels.py [--level 7]
 Writes benchmarks/results/bem_level<L>.json after every gap (full precision); gaps already
-in the file are skipped (a stopped run resumes).
+in the file are skipped (a stopped run resumes: the loop is pairdb.solve_missing, whose
+resume tests/test_pairdb.py tests through the database build).
 """
 
 import argparse
@@ -17,12 +18,10 @@ import datetime
 import json
 import platform
 import subprocess
-import time
+import sys
 from pathlib import Path
 
-import numpy as np
-
-from squirmers import bem, pairdb
+from squirmers import pairdb
 
 RESULTS = Path(__file__).resolve().parent / "results"
 
@@ -49,17 +48,17 @@ def main():
                names=list(pairdb.NAMES), eps=[], values=[], wall_seconds=[])
     if out_path.exists():
         out = json.loads(out_path.read_text())
-    for eps in gaps:
-        if any(np.isclose(eps, e, rtol=1e-12, atol=0) for e in out["eps"]):
-            continue
-        t = time.time()
-        f = bem.TwoSpheres(2.0 + eps, level=args.level).squirming_functions()
-        order = np.argsort(out["eps"] + [float(eps)])
-        out["eps"] = [(out["eps"] + [float(eps)])[i] for i in order]
-        out["values"] = [(out["values"] + [[float(f[n]) for n in pairdb.NAMES]])[i] for i in order]
-        out["wall_seconds"] = [(out["wall_seconds"] + [time.time() - t])[i] for i in order]
+    done = pairdb.solves_at(gaps, out["eps"], out["values"], out_path)
+    seconds = dict(zip(done, out["wall_seconds"]))  # done is in the file's order
+
+    def save(i, wall):
+        seconds[i] = wall
+        order = sorted(done)
+        out.update(eps=[float(gaps[k]) for k in order], wall_seconds=[seconds[k] for k in order],
+                   values=[[float(v) for v in done[k]] for k in order])
         out_path.write_text(json.dumps(out, indent=1) + "\n")
-        print(f"eps = {eps:.5g}: {time.time() - t:.0f} s", flush=True)
+
+    pairdb.solve_missing(gaps, args.level, range(len(gaps)), done, save, sys.stdout)
 
 
 if __name__ == "__main__":

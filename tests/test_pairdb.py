@@ -39,14 +39,16 @@ def _compare(db, pair, res, e1, e2, B1, B2):
     return worst
 
 
+# Level 4 (3 s a node) is the coarsest level bem accepts at eps = 0.1 (required_level);
+# gaps below 0.1 are tested against the shipped file (level 6) further down.
+COARSE = dict(level=4, points=4, eps_min=0.1, eps_max=0.8, contact_eps_min=None)
+
+
 @pytest.fixture(scope="module")
 def coarse_db(tmp_path_factory):
-    # Level 4 (3 s a node) is the coarsest level bem accepts at eps = 0.1 (required_level);
-    # gaps below 0.1 are tested against the shipped file (level 6) further down.
     out = tmp_path_factory.mktemp("pairdb") / "coarse.h5"
     with open(out.with_suffix(".log"), "w") as log:
-        return pairdb.build(out, level=4, points=4, eps_min=0.1, eps_max=0.8,
-                            contact_eps_min=None, log=log)
+        return pairdb.build(out, **COARSE, log=log)
 
 
 @pytest.fixture(scope="module")
@@ -213,6 +215,64 @@ def test_far_field_solitary_limits_and_faxen(shipped):
     r = 20.0
     assert shipped.functions(r)["XF1_2"] == pytest.approx(
         -6 * np.pi / r - 5.5 * np.pi / r**3, abs=1e-3)
+
+
+class _Stop(Exception):
+    """The stop of a build (a Ctrl-C or kill between two solves)."""
+
+
+class _StopAfter:
+    """A build log that stops the build once it reports solve `k` (written to the file)."""
+
+    def __init__(self, k, points):
+        self.mark = f"[{k}/{points}]"
+
+    def write(self, text):
+        if self.mark in text:
+            raise _Stop(text)
+
+    def flush(self):
+        pass
+
+
+def test_stopped_build_resumes_bit_for_bit_without_redoing_solves(coarse_db, tmp_path,
+                                                                    monkeypatch, capsys):
+    # The BEM solves are counted where the build makes them (bem.TwoSpheres); the build is
+    # stopped after 2 of its 4 solves (build order: nodes 0, 2, then 1, 3), then resumed from
+    # the command line. The finished file must equal coarse_db, built in one go with the same
+    # options, in every dataset bit for bit, and the resume must solve only nodes 1 and 3.
+    solved, real = [], bem.TwoSpheres
+    monkeypatch.setattr(bem, "TwoSpheres", lambda s, **kw: solved.append(s) or real(s, **kw))
+    grid = pairdb.grid(COARSE["eps_min"], COARSE["eps_max"], COARSE["points"])
+    out = tmp_path / "stopped.h5"
+    with pytest.raises(_Stop):
+        pairdb.build(out, **COARSE, log=_StopAfter(2, COARSE["points"]))
+    assert solved == list(2.0 + grid[[0, 2]])  # the counting sees the solves
+    with h5py.File(out, "r") as f:  # the stopped file holds them (and only them)
+        assert (f.attrs["complete"], f.attrs["nodes_done"]) == (0, 2)
+        np.testing.assert_array_equal(f["bem_eps"][()], grid[[0, 2]])
+    solved.clear()
+    assert pairdb.main(["build", "--out", str(out), "--level", "4", "--points", "4",
+                        "--eps-min", "0.1", "--eps-max", "0.8", "--no-contact", "--resume"]) == 0
+    assert solved == list(2.0 + grid[[1, 3]])
+    report = capsys.readouterr().out  # the resume's log counts on from the stopped build's
+    assert "level 4 [3/4] eps = 0.2 " in report and "[1/4]" not in report
+    with h5py.File(out, "r") as f, h5py.File(coarse_db.path, "r") as g:
+        assert sorted(f) == sorted(g)
+        for k in g:
+            assert f[k][()].tobytes() == g[k][()].tobytes(), k
+        assert (f.attrs["complete"], f.attrs["nodes_done"]) == (1, 4)
+        assert f.attrs["resumed"].startswith("2 grid and 0 level-8 solves from the run of ")
+    # A resume with other options, or of no file, is refused before any solve.
+    solved.clear()
+    with pytest.raises(ValueError, match=r"built with \(level, points, eps_min, eps_max\) = "
+                                         r"\(4, 4, 0.1, 0.8\), not \(4, 5, 0.1, 0.8\)"):
+        pairdb.build(out, **{**COARSE, "points": 5}, resume=True)
+    with pytest.raises(ValueError, match="no such file, nothing to resume"):
+        pairdb.build(tmp_path / "none.h5", **COARSE, resume=True)
+    with pytest.raises(ValueError, match="resume and reuse exclude each other"):
+        pairdb.build(out, **COARSE, resume=True, reuse=coarse_db.path)
+    assert solved == []
 
 
 def test_missing_corrupt_incompatible_files(tmp_path):

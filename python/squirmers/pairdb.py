@@ -196,9 +196,13 @@ def _read_reuse(path, nodes, level):
 
 
 def _write(path, datasets, meta):
+    """Write the database file: into a temporary file beside it, then renamed over it, so a
+    build stopped at any moment leaves its last complete checkpoint (resume)."""
     import h5py
 
-    with h5py.File(path, "w") as f:
+    path = Path(path)
+    tmp = path.with_name(path.name + ".part")
+    with h5py.File(tmp, "w") as f:
         for k, v in datasets.items():
             f.create_dataset(k, data=v)
         f.attrs["names"] = ",".join(NAMES)
@@ -206,6 +210,7 @@ def _write(path, datasets, meta):
         f["near_form"].attrs["columns"] = "a, b, c, d, e, f of " + NEAR_FORM
         for k, v in meta.items():
             f.attrs[k] = v
+    os.replace(tmp, path)
 
 
 def _assemble(nodes, grid_nodes, bem_values, refined, contact):
@@ -260,19 +265,143 @@ def _read_refined(path):
     return np.array(data["eps"]), np.array(data["values"]), data
 
 
+def solves_at(targets, eps, values, what):
+    """{i: values[j]} for the solves eps[j] at the gaps targets[i] (to 1e-12 relative), as
+    solve_missing takes them; ValueError naming `what` if a solve lies at none of them."""
+    out = {}
+    for e, v in zip(eps, values):
+        i = np.flatnonzero(np.isclose(targets, e, rtol=1e-12, atol=0))
+        if len(i) == 0:
+            raise ValueError(f"{what}: its solve at eps = {e:.6g} is not at a gap of this build")
+        out[int(i[0])] = np.asarray(v, float)
+    return out
+
+
+def _read_stopped(path, options, grid_nodes, gaps):
+    """The BEM solves of an earlier run of this build that wrote `path` (stopped or finished):
+    {grid index: (22,) values}, {index in gaps: values} ({} when gaps is None) and its
+    attributes. ValueError if there is no such file or its options (level, points, eps_min,
+    eps_max) differ."""
+    import h5py
+
+    if not Path(path).is_file():
+        raise ValueError(f"{path}: no such file, nothing to resume")
+    with h5py.File(path, "r") as f:
+        attrs = {k: (v.item() if hasattr(v, "item") else v) for k, v in f.attrs.items()}
+        grid_solves = f["bem_eps"][()], f["bem_values"][()]
+        refined = ((f["refined_bem_eps"][()], f["refined_bem_values"][()])
+                   if "refined_bem_eps" in f else ((), ()))
+    have = tuple(attrs.get(k) for k in ("level", "grid_points", "grid_eps_min", "grid_eps_max"))
+    if have != tuple(options):
+        raise ValueError(f"{path}: built with (level, points, eps_min, eps_max) = {have}, not "
+                         f"{tuple(options)}; resume it with its own options")
+    return (solves_at(grid_nodes, *grid_solves, path),
+            {} if gaps is None else solves_at(gaps, *refined, path), attrs)
+
+
+def solve_missing(gaps, level, order, done, checkpoint, log):
+    """The BEM solves of the 22 functions (NAMES) at gaps[i] for i in order, skipping those
+    in done ({i: (22,) values}, filled in); checkpoint(i, seconds of the solve) after each,
+    so that a stopped build keeps them and its resume (done from the checkpoint) does only
+    the others (build; benchmarks/bem_levels.py)."""
+    from . import bem
+
+    for i in (i for i in order if i not in done):
+        t = time.time()
+        f = bem.TwoSpheres(2.0 + gaps[i], level=level).squirming_functions()
+        done[i] = np.array([f[n] for n in NAMES])
+        checkpoint(i, time.time() - t)
+        print(f"level {level} [{len(done)}/{len(gaps)}] eps = {gaps[i]:.5g}  "
+              f"{time.time() - t:.1f} s", file=log, flush=True)
+
+
+def _stack(gaps, done):
+    """(eps, values) of the solves done ({index in gaps: values}), in increasing eps."""
+    idx = np.array(sorted(done), dtype=int)
+    return gaps[idx], np.array([done[i] for i in idx]).reshape(len(idx), len(NAMES))
+
+
+def _checkpoint(out, grid_nodes, grid_done, gaps, refined_done, meta):
+    """The file of a build under way (complete = 0): the table of the grid nodes solved so
+    far and the solves so far (bem_*, refined_bem_*), which a resume takes up."""
+    eps, bem_values = _stack(grid_nodes, grid_done)
+    values, source, coef, _ = _assemble(eps, eps, bem_values, None, None)
+    data = dict(eps=eps, values=values, source=source, bem_eps=eps, bem_values=bem_values,
+                near_form=coef)
+    if refined_done:
+        data["refined_bem_eps"], data["refined_bem_values"] = _stack(gaps, refined_done)
+    meta.update(complete=0, nodes_done=len(grid_done), refined_done=len(refined_done))
+    _write(out, data, meta)
+
+
+def _resumed_meta(meta, old, taken, wanted):
+    """Provenance of a resumed build: the earlier run's dates, commits and times of each stage
+    (bem, refined) of `wanted` ({stage: solves it needs}); a stage to which this run adds
+    solves (fewer than wanted in `taken`, {stage: solves}) names both commits."""
+    meta["resumed"] = (f"{len(taken['bem'])} grid and {len(taken['refined'])} "
+                       f"level-{REFINED_LEVEL} solves from the run of {old.get('date')} "
+                       f"(commit {old.get('git_commit')})")
+    for stage, n in wanted.items():
+        for key in ("date", "wall_seconds"):
+            if f"{stage}_{key}" in old:
+                meta[f"{stage}_{key}"] = old[f"{stage}_{key}"]
+        commit = old.get(f"{stage}_git_commit", meta["git_commit"])
+        meta[f"{stage}_git_commit"] = (commit if len(taken[stage]) == n or commit ==
+                                       meta["git_commit"] else f"{commit} + {meta['git_commit']}")
+
+
+def _solve_all(out, meta, grid_nodes, level, gaps, resume, log):
+    """The BEM solves of a build: at `level` on the grid, then (gaps not None) at
+    REFINED_LEVEL at gaps; with resume, those already in `out` are taken. Returns the grid
+    values (n, 22), the refined (eps, values) or None, and the wall time of earlier runs."""
+    t0 = time.time()
+    meta.update(bem_git_commit=meta["git_commit"], bem_date=meta["date"])
+    stages = {"bem": len(grid_nodes)}
+    if gaps is not None:
+        meta.update(refined_git_commit=meta["git_commit"], refined_date=meta["date"],
+                    refined_command=meta["command"])
+        stages["refined"] = len(gaps)
+    grid_done, refined_done, old = ({}, {}, {})
+    if resume:
+        grid_done, refined_done, old = _read_stopped(out, (level, len(grid_nodes), meta[
+            "grid_eps_min"], meta["grid_eps_max"]), grid_nodes, gaps)
+        _resumed_meta(meta, old, {"bem": grid_done, "refined": refined_done}, stages)
+    wall0 = float(old.get("wall_seconds", 0.0))
+
+    def checkpoint(stage):
+        def save(_, seconds):  # after each solve of `stage` (bem, refined)
+            key = f"{stage}_wall_seconds"
+            meta.update({key: meta.get(key, 0.0) + seconds,
+                         "wall_seconds": wall0 + time.time() - t0})
+            _checkpoint(out, grid_nodes, grid_done, gaps, refined_done, meta)
+        return save
+
+    solve_missing(grid_nodes, level, build_order(len(grid_nodes)), grid_done,
+                  checkpoint("bem"), log)
+    refined = None
+    if gaps is not None:
+        solve_missing(gaps, REFINED_LEVEL, range(len(gaps)), refined_done,
+                      checkpoint("refined"), log)
+        refined = _stack(gaps, refined_done)
+    return _stack(grid_nodes, grid_done)[1], refined, wall0
+
+
 def build(out, level: int = 6, points: int = 25, eps_min: float = 0.01, eps_max: float = 8.0,
           contact_eps_min=CONTACT_EPS_MIN, reuse=None, refined_bem=None, command="",
-          log=sys.stdout):
-    """Build the database file (docs/pairdb.md). Steps: BEM at `level` on the grid (the file
-    is rewritten after every node, attribute complete = 0 until the end); with
+          log=None, resume=False):
+    """Build the database file (docs/pairdb.md). Steps: BEM at `level` on the grid; with
     contact_eps_min (None: the grid alone), BEM at REFINED_LEVEL at refined_bem_gaps(), the
     TANGENTIAL values there Richardson-extrapolated, the near-contact forms fitted to them
     below NEAR_FIT_MAX and tabulated down to contact_eps_min; the AXIAL functions from the
-    exact series at every node. reuse: an earlier database file whose BEM solves (same grid
-    and level) are taken instead of recomputed; refined_bem: a JSON file of
-    benchmarks/bem_levels.py with the REFINED_LEVEL solves."""
+    exact series at every node. The file is rewritten after every BEM solve (atomically;
+    attribute complete = 0 until the end). resume: take the solves already in `out` (a
+    stopped build with the same options) and do only the others. reuse: an earlier database
+    file whose BEM solves (same grid and level) are taken instead of recomputed; refined_bem:
+    a JSON file of benchmarks/bem_levels.py with the REFINED_LEVEL solves. log: where each
+    solve is reported (None: sys.stdout)."""
     from . import __version__, bem
 
+    log = sys.stdout if log is None else log
     grid_nodes = grid(eps_min, eps_max, points)
     nodes = table_nodes(eps_min, eps_max, points, contact_eps_min)
     need = max(bem.required_level(e) for e in grid_nodes)
@@ -283,6 +412,9 @@ def build(out, level: int = 6, points: int = 25, eps_min: float = 0.01, eps_max:
                          f"{NEAR_FIT_MAX} for the near-contact fit; eps_min = {eps_min}, points = "
                          f"{points} give {int(np.sum(grid_nodes <= NEAR_FIT_MAX))} "
                          f"(or build the grid alone: contact_eps_min=None, --no-contact)")
+    if resume and reuse is not None:
+        raise ValueError("resume and reuse exclude each other: resume continues `out`, reuse "
+                         "takes the solves of another file")
     meta = dict(format_version=FORMAT_VERSION, solver="squirmers.bem.TwoSpheres (collocation "
                 "BEM, curved 6-node triangles, default grading)", level=int(level),
                 grading="uniform in ln(eps)", grid_eps_min=eps_min, grid_eps_max=eps_max,
@@ -291,12 +423,14 @@ def build(out, level: int = 6, points: int = 25, eps_min: float = 0.01, eps_max:
                 interpolation=INTERPOLATION, omp_threads=os.environ.get("OMP_NUM_THREADS", ""),
                 command=command or f"squirmers.pairdb.build({str(out)!r}, level={level}, "
                 f"points={points}, eps_min={eps_min}, eps_max={eps_max}, contact_eps_min="
-                f"{contact_eps_min}, reuse={reuse!r}, refined_bem={refined_bem!r})",
+                f"{contact_eps_min}, reuse={reuse!r}, refined_bem={refined_bem!r}, "
+                f"resume={resume!r})",
                 exact_solver="squirmers.bispherical.axial_pair_functions (Stimson-Jeffery "
                 "series, closed-form boundary data, default_modes)",
                 axial=",".join(AXIAL), sources="; ".join(f"{k}: {v}" for k, v in SOURCES.items()),
                 contact_eps_min=float(nodes[0]), table_points=len(nodes))
-    t0 = time.time()
+    t0, wall0 = time.time(), 0.0
+    gaps = None if contact_eps_min is None else refined_bem_gaps(eps_min, eps_max, points)
     refined = None
     if reuse is not None:
         bem_values, refined, old = _read_reuse(reuse, grid_nodes, level)
@@ -309,41 +443,14 @@ def build(out, level: int = 6, points: int = 25, eps_min: float = 0.01, eps_max:
             if refined is not None and key in old:
                 meta[key] = old[key]
     else:
-        meta.update(bem_git_commit=meta["git_commit"], bem_date=meta["date"])
-        done = []
-        bem_values = np.zeros((points, len(NAMES)))
-        for k, i in enumerate(build_order(points)):
-            t = time.time()
-            f = bem.TwoSpheres(2.0 + grid_nodes[i], level=level).squirming_functions()
-            bem_values[i] = [f[n] for n in NAMES]
-            done.append(i)
-            meta.update(bem_wall_seconds=time.time() - t0, wall_seconds=time.time() - t0,
-                        complete=0, nodes_done=k + 1)
-            idx = np.sort(done)
-            values, source, coef, _ = _assemble(grid_nodes[idx], grid_nodes[idx],
-                                                bem_values[idx], None, None)
-            _write(out, dict(eps=grid_nodes[idx], values=values, source=source,
-                             bem_eps=grid_nodes[idx], bem_values=bem_values[idx],
-                             near_form=coef), meta)
-            print(f"[{k + 1}/{points}] eps = {grid_nodes[i]:.5g}  {time.time() - t:.1f} s",
-                  file=log, flush=True)
+        bem_values, refined, wall0 = _solve_all(out, meta, grid_nodes, level, gaps if
+                                                refined_bem is None else None, resume, log)
     if contact_eps_min is not None:
         if refined_bem is not None:
             r_eps, r_values, data = _read_refined(refined_bem)
             refined = (r_eps, r_values)
             meta.update(refined_source=str(refined_bem), refined_git_commit=data["git_commit"],
                         refined_date=data["date"], refined_command=data["command"])
-        if refined is None:
-            t = time.time()
-            gaps = refined_bem_gaps(eps_min, eps_max, points)
-            vals = []
-            for e in gaps:
-                f = bem.TwoSpheres(2.0 + e, level=REFINED_LEVEL).squirming_functions()
-                vals.append([f[n] for n in NAMES])
-                print(f"level {REFINED_LEVEL}: eps = {e:.5g}", file=log, flush=True)
-            refined = (gaps, np.array(vals))
-            meta.update(refined_git_commit=meta["git_commit"], refined_date=meta["date"],
-                        refined_command=meta["command"], refined_wall_seconds=time.time() - t)
         meta.update(refined_level=REFINED_LEVEL, near_form=NEAR_FORM,
                     near_fit_max=NEAR_FIT_MAX, richardson_max=RICHARDSON_MAX)
     values, source, coef, ratios = _assemble(nodes, grid_nodes, bem_values, refined,
@@ -353,7 +460,8 @@ def build(out, level: int = 6, points: int = 25, eps_min: float = 0.01, eps_max:
     if refined is not None:
         data.update(refined_bem_eps=refined[0], refined_bem_values=refined[1],
                     richardson_ratio=ratios)
-    meta.update(wall_seconds=time.time() - t0, complete=1, nodes_done=int(points))
+    meta.update(wall_seconds=wall0 + time.time() - t0, complete=1, nodes_done=int(points),
+                refined_done=0 if refined is None else len(refined[0]))
     _write(out, data, meta)
     return load(out)
 
@@ -473,6 +581,8 @@ def main(argv=None) -> int:
     b.add_argument("--reuse", help="take the BEM solves from this earlier database file")
     b.add_argument("--refined-bem", help="take the level-8 solves from this JSON file "
                    "(benchmarks/bem_levels.py)")
+    b.add_argument("--resume", action="store_true", help="continue a stopped build of OUT "
+                   "(same options): its BEM solves are kept, only the others are done")
     d = sub.add_parser("describe", help="print the provenance of a database file")
     d.add_argument("file", nargs="?", default=None)
     args = p.parse_args(argv)
@@ -480,7 +590,8 @@ def main(argv=None) -> int:
         build(args.out, args.level, args.points, args.eps_min, args.eps_max,
               None if args.no_contact else args.contact_eps_min, args.reuse, args.refined_bem,
               command="python -m squirmers.pairdb " + " ".join(argv if argv is not None
-                                                               else sys.argv[1:]))
+                                                               else sys.argv[1:]),
+              resume=args.resume)
     else:
         print(load(args.file).describe())
     return 0
