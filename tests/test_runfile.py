@@ -10,7 +10,7 @@ import sys
 import h5py
 import numpy as np
 import pytest
-from conftest import assert_same_trajectory, executable, tiny_text
+from conftest import TINY_RUN, assert_same_trajectory, executable, tiny_text
 from pairdb_oracle import content_hash
 
 from squirmers import driver, runfile, scene_file
@@ -80,12 +80,16 @@ def test_images_unwrap_to_a_continuous_trajectory(tmp_path):
     # unwrapped positions x + image . edges must change by less than that between frames.
     path = tmp_path / "run.h5"
     driver.run(tiny(t_end=1.0), path)
+    assert np.abs(np.diff(_unwrapped(path), axis=0)).max() < 0.2
+
+
+def _unwrapped(path):
+    """The unwrapped positions x + image . edges of every frame, (frames, n, 3)."""
     with h5py.File(path, "r") as f:
         x = f["particles/all/position/value"][()]
         img = f["particles/all/image/value"][()]
         edges = f["particles/all/box/edges/value"][()]
-    unwrapped = x + np.einsum("mnk,mkj->mnj", img.astype(float), edges)
-    assert np.abs(np.diff(unwrapped, axis=0)).max() < 0.2
+    return x + np.einsum("mnk,mkj->mnj", img.astype(float), edges)
 
 
 def test_interrupted_and_resumed_python_run_is_bit_for_bit(tmp_path):
@@ -95,6 +99,57 @@ def test_interrupted_and_resumed_python_run_is_bit_for_bit(tmp_path):
     assert driver.execute(cut, stop_after=4) == 4
     assert driver.execute(cut) == 11
     assert_same_trajectory(ref, cut)
+
+
+# The iterative solvers' restarts (docs/runfile.md): their warm starts (the last solutions)
+# are not saved, so the resumed run's first solve starts cold, its iterates differ, and the
+# runs agree only to solver_tol. The bound, from a velocity error of order solver_tol: each
+# CG / GMRES solve stops at relative residual tol, taken as a relative velocity error
+# |du| <= tol U (U the largest speed). AB4 moves x by dt (55 f_n - 59 f_n-1 + 37 f_n-2 -
+# 9 f_n-3) / 24, so errors of either sign in each evaluation move a step by at most
+# dt W tol U, W = 160/24, and the T_rem / dt steps after the restart by W tol U T_rem, for
+# each run against the exact trajectory from the restart state: the two runs differ by at
+# most B = 2 W tol U T_rem. The premise (and that the dynamics do not amplify a difference
+# much over t <= 0.1) is checked in the test: the run against the same solver 1e3 times
+# tighter stays within W tol U t_end.
+AB4_WEIGHT = 160 / 24
+ITERATIVE = {"iterative": dict(solver="iterative", cutoff=3.0),
+             "matrix-free": dict(hydrodynamics="stokesian", solver="matrix-free", r_lub=3.0)}
+
+
+@pytest.mark.parametrize("solver", sorted(ITERATIVE))
+def test_restarts_of_the_iterative_solvers_agree_to_solver_tol(tmp_path, solver):
+    tol, stop, frame, t_end = 1e-10, 2, TINY_RUN["frame_interval"], 0.1
+
+    def scene(**kw):
+        return tiny(**ITERATIVE[solver], t_end=t_end, average_from=0.0, **kw)
+
+    ref, cut = tmp_path / "ref.h5", tmp_path / "cut.h5"
+    driver.run(scene(solver_tol=tol), ref)
+    driver.prepare(scene(solver_tol=tol), cut)
+    assert driver.execute(cut, stop_after=stop) == stop  # restart state: frame stop - 1
+    assert driver.execute(cut) == 6
+    x_ref, x_cut = _unwrapped(ref), _unwrapped(cut)
+    np.testing.assert_array_equal(x_cut[:stop], x_ref[:stop])  # up to the restart, the same
+    U = np.abs(np.diff(x_ref, axis=0)).max() / frame  # the largest speed (mean over a frame)
+    t_rem = t_end - (stop - 1) * frame
+    bound = 2 * AB4_WEIGHT * tol * U * t_rem
+    # The premise: the uninterrupted run against the same solver 1e3 times tighter (velocity
+    # errors 1e3 times smaller), both from t = 0, within W tol U t_end.
+    exact = tmp_path / "tight.h5"
+    driver.run(scene(solver_tol=1e-3 * tol), exact)
+    premise = np.abs(x_ref - _unwrapped(exact)).max()
+    diff = np.abs(x_cut - x_ref).max()
+    # Control: a run that agrees only to 1e3 solver_tol (solved to it) misses the bound.
+    loose = tmp_path / "loose.h5"
+    driver.run(scene(solver_tol=1e3 * tol), loose)
+    control = np.abs(_unwrapped(loose) - x_ref).max()
+    print(f"{solver}: resumed - uninterrupted {diff:.2e}, bound {bound:.2e} (U = {U:.2f}); "
+          f"against tol / 1e3 {premise:.2e} (premise {AB4_WEIGHT * tol * U * t_end:.2e}); "
+          f"solver_tol x 1e3 {control:.2e}")
+    assert premise <= AB4_WEIGHT * tol * U * t_end
+    assert diff <= bound
+    assert control > bound
 
 
 # The frame at which the SIGKILL tests kill the writer: the driver kills itself once frame
