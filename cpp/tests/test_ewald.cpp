@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Eigenvalues>
+#include <algorithm>
 #include <cmath>
 
 #include "squirmers/hydrodynamics/far_field/ewald_mobility.hpp"
@@ -52,6 +53,35 @@ TEST(EwaldKernel, UnboundedJetReproducesTheClosedForms) {
     const Mat11 b = hydrodynamics::far_mobility_cross(x);
     EXPECT_LT((a - b).cwiseAbs().maxCoeff(), 1e-14 * b.cwiseAbs().maxCoeff()) << x.transpose();
   }
+}
+
+TEST(EwaldKernel, LaplacianStepIsExactOnPolynomials) {
+  // g a polynomial of degree kJet − 1 in t = s − s0 (the jet holds all of it): Λg = 2s g'' +
+  // 5g' is then the polynomial of degree kJet − 2 computed here term by term, so every
+  // coefficient agrees up to rounding (at most three products of O(100) summed: a few ulp;
+  // 1e-13 of the largest leaves 100x), the last one exactly 0. (The last coefficient used to read g[kJet], one past the jet: AddressSanitizer.)
+  // Control: Λ with the Laplacian's own 3g' in place of 5g' (∇²H rather than D∇²H) misses.
+  const double s0 = 0.7;
+  hydrodynamics::Jet g{};
+  for (int k = 0; k < hydrodynamics::kJet; ++k) g[k] = 1.0 + 0.5 * k - 0.1 * k * k;
+  const auto lambda = [&](double c1) {  // 2(s0 + t) g'' + c1 g', term g_k t^k by term
+    hydrodynamics::Jet out{};
+    for (int k = 1; k < hydrodynamics::kJet; ++k) {
+      out[k - 1] += (c1 * k + 2.0 * k * (k - 1)) * g[k];
+      if (k >= 2) out[k - 2] += 2.0 * s0 * k * (k - 1) * g[k];
+    }
+    return out;
+  };
+  const hydrodynamics::Jet got = hydrodynamics::laplacian_step(g, s0);
+  const auto want = lambda(5.0), wrong = lambda(3.0);
+  double scale = 0.0, miss = 0.0;
+  for (int j = 0; j < hydrodynamics::kJet; ++j) scale = std::max(scale, std::abs(want[j]));
+  for (int j = 0; j < hydrodynamics::kJet; ++j) {
+    EXPECT_NEAR(got[j], want[j], 1e-13 * scale) << j;
+    miss = std::max(miss, std::abs(got[j] - wrong[j]));
+  }
+  EXPECT_EQ(got[hydrodynamics::kJet - 1], 0.0);
+  EXPECT_GT(miss, 1e-13 * scale);
 }
 
 TEST(EwaldKernel, ScreenedPlusLongRangeIsTheUnboundedJet) {

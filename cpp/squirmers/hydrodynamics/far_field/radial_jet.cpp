@@ -80,11 +80,14 @@ Jet unbounded_jet(double r0) {
 }
 
 Jet laplacian_step(const Jet& g, double s0) {
+  // With s = s0 + t and g = Σ g_k t^k (g_k = 0 for k ≥ kJet): the t^j coefficient of g' is
+  // (j+1) g_{j+1}, of g'' (j+1)(j+2) g_{j+2}, and of t g'' it is g''_{j−1} = j(j+1) g_{j+1}.
   Jet out{};
   for (int j = 0; j < kJet; ++j) {
-    const double d1 = j + 1 < kJet ? (j + 1) * g[j + 1] : 0.0;
+    const double g1 = j + 1 < kJet ? g[j + 1] : 0.0;
+    const double d1 = (j + 1) * g1;
     const double d2 = j + 2 < kJet ? (j + 1) * (j + 2) * g[j + 2] : 0.0;
-    const double d2m = j >= 1 ? j * (j + 1) * g[j + 1] : 0.0;  // g''_{j−1}
+    const double d2m = j * (j + 1) * g1;  // g''_{j−1} (0 at j = 0)
     out[j] = 2.0 * (s0 * d2 + d2m) + 5.0 * d1;
   }
   return out;
