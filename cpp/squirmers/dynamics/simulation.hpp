@@ -67,9 +67,9 @@ class Simulation {
   // std::invalid_argument for wrong shapes, non-finite values or overlapping spheres.
   void set_state(box::ConstRefX3 x, box::ConstRefX3 e, double t);
   // Exact restarts: continuing after restore(checkpoint()) gives the same numbers, bit for
-  // bit, as not stopping (dense and sparse solvers; the iterative solver's warm start is
-  // not saved, so it agrees to solver_tol). restore() throws std::invalid_argument for a
-  // checkpoint of the wrong size or integrator.
+  // bit, as not stopping (dense and sparse solvers; the iterative and matrix-free solvers'
+  // warm starts are not saved, so they agree to solver_tol: docs/runfile.md). restore()
+  // throws std::invalid_argument for a checkpoint of the wrong size or integrator.
   Checkpoint checkpoint() const;
   void restore(const Checkpoint& c);
   // The image of every position inside [0, L)³ (periodic) or the positions (unbounded).
