@@ -40,17 +40,6 @@ py::object field_to_python(const FieldValue& v) {
       v);
 }
 
-const char* kind_key(FieldKind k) {
-  switch (k) {
-    case FieldKind::Integer: return "integer";
-    case FieldKind::Number: return "number";
-    case FieldKind::OptionalNumber: return "optional";
-    case FieldKind::Choice: return "choice";
-    case FieldKind::Vector3: return "vector3";
-    case FieldKind::Rows: return "rows";
-  }
-  return "?";
-}
 }  // namespace
 
 // A Python value for field f, by its kind; std::invalid_argument (ValueError) naming the
@@ -154,7 +143,7 @@ void bind_dynamics(py::module_& m) {
         for (const SceneField& f : scene_fields()) {
           py::dict e;
           e["name"] = f.name;
-          e["kind"] = kind_key(f.kind);
+          e["kind"] = core::name(f.kind);
           e["choices"] = f.choices;
           e["doc"] = f.doc;
           e["default"] = field_to_python(f.get(defaults));

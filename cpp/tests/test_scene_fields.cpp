@@ -243,8 +243,17 @@ TEST(Drive, AStoppedRunResumesToTheUninterruptedOneBitForBit) {
 
 TEST(Drive, IdentityMismatchesAreNamed) {
   const Scene s = small_run_scene();
-  EXPECT_NO_THROW(run::check_identity("r.h5", run::resistance_identity(), "solitary", s, nullptr));
-  EXPECT_THROW(run::check_identity("r.h5", "table old", "solitary", s, nullptr), std::invalid_argument);
-  EXPECT_THROW(run::check_identity("r.h5", run::resistance_identity(), "pairdb sha256:x", s, nullptr),
-               std::invalid_argument);
+  const auto message = [&](const std::string& resistance, const std::string& model) {
+    try {
+      run::check_identity("r.h5", resistance, model, s, nullptr);
+    } catch (const std::invalid_argument& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  EXPECT_EQ(message(run::resistance_identity(), "solitary"), "no error");  // control
+  EXPECT_EQ(message("table old", "solitary").find("r.h5: database resistance is 'table old'"), 0u);
+  EXPECT_EQ(message(run::resistance_identity(), "pairdb sha256:x")
+                .find("r.h5: database squirming_model is 'pairdb sha256:x' but the scene"),
+            0u);
 }

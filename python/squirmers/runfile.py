@@ -44,7 +44,6 @@ resume the frames after it are cut and recomputed, bit for bit.
 
 from __future__ import annotations
 
-import dataclasses
 import hashlib
 import math
 import os
@@ -56,7 +55,7 @@ import numpy as np
 
 from . import __version__, _core
 from . import scene_file as _sf
-from .scene import FIELDS, Scene
+from .scene import FIELDS, KINDS, Scene
 
 FORMAT_VERSION = _core.run.RUN_FILE_FORMAT
 #: Every time-dependent element (H5MD) a run file may hold, in file order.
@@ -90,9 +89,8 @@ def _write_pairdb(group: h5py.Group, database) -> str:
 def _write_scene(group: h5py.Group, scene: Scene, text: str) -> None:
     """/parameters/scene: the engine's record of the scene, one attribute per field (the
     explicit start's arrays as datasets), and the scene file text."""
-    kinds = {f["name"]: f["kind"] for f in FIELDS}
     for name, v in _core.dynamics.scene_record(scene.to_core()):
-        kind = kinds[name]
+        kind = KINDS[name]
         if kind == "rows":
             group.create_dataset(name, data=np.asarray(v, dtype=np.float64))
         elif kind == "vector3":

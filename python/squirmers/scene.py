@@ -27,6 +27,8 @@ from . import _core
 
 #: The field table: dicts with name, kind, choices, doc and default (C++ Scene{}).
 FIELDS: tuple[dict[str, Any], ...] = tuple(_core.dynamics.scene_fields())
+#: Field name -> kind (integer, number, optional, choice, vector3, rows).
+KINDS: dict[str, str] = {f["name"]: f["kind"] for f in FIELDS}
 
 _TYPES = {"integer": int, "number": float, "optional": Optional[float], "choice": str,
           "vector3": tuple, "rows": Optional[Any]}

@@ -43,14 +43,14 @@ except ImportError:  # Python < 3.11
     import tomli as tomllib
 
 from . import _core
-from .scene import FIELDS, Scene, _core_scene
+from .scene import KINDS, Scene, _core_scene
 
 RECORDABLE = ("position", "orientation", "image", "stress")
 
 #: The TOML type of each scene key, from its field's kind.
 _TOML_KIND = {"integer": "int", "number": "float", "optional": "float", "choice": "str",
               "vector3": "vec3", "rows": "rows"}
-_KINDS = {f["name"]: _TOML_KIND[f["kind"]] for f in FIELDS}
+_KINDS = {name: _TOML_KIND[kind] for name, kind in KINDS.items()}
 
 
 @dataclasses.dataclass

@@ -13,6 +13,7 @@
 #include <variant>
 #include <vector>
 
+#include "squirmers/core/names.hpp"
 #include "squirmers/dynamics/scene.hpp"
 
 namespace squirmers::dynamics {
@@ -21,6 +22,24 @@ namespace squirmers::dynamics {
 // Choice: one of `choices` (an enumeration's core::Names). Vector3: gravity. Rows: an
 // (n, 3) array (explicit start; empty: absent).
 enum class FieldKind { Integer, Number, OptionalNumber, Choice, Vector3, Rows };
+
+}  // namespace squirmers::dynamics
+
+namespace squirmers::core {
+template <>
+struct Names<dynamics::FieldKind> {
+  static constexpr const char* key = "kind";
+  static constexpr std::array<std::pair<dynamics::FieldKind, const char*>, 6> table{
+      {{dynamics::FieldKind::Integer, "integer"},
+       {dynamics::FieldKind::Number, "number"},
+       {dynamics::FieldKind::OptionalNumber, "optional"},
+       {dynamics::FieldKind::Choice, "choice"},
+       {dynamics::FieldKind::Vector3, "vector3"},
+       {dynamics::FieldKind::Rows, "rows"}}};
+};
+}  // namespace squirmers::core
+
+namespace squirmers::dynamics {
 
 using FieldValue = std::variant<std::monostate, std::int64_t, double, std::string, core::Vec3, core::RowMatX3>;
 
