@@ -70,7 +70,7 @@ def eta_of(sc: squirmers.Scene, factorisation: str):
 
     x, e, t, _, _ = _core.stress.Rheometer(sc.to_core()).state()
     H = StressEvaluator(sc, factorisation)(x, e, t).mean()
-    return analysis.rheology(H, sc.c)["eta_xy"]
+    return analysis.rheology(H, sc.c).eta_xy
 
 
 VARIANTS = (("all pairs, LU", math.inf, "lu", "pairwise"), ("cutoff 4, LU", 4.0, "lu", "pairwise"),

@@ -88,7 +88,7 @@ double mean_sxy(const RowMatX3& x, double L, const MatrixXd& m) {
   static const hydrodynamics::ResistanceFunctions exact = hydrodynamics::default_resistance();
   const MatrixXd g = hydrodynamics::stokesian_grand(
       n, hydrodynamics::FarFieldResistance(n, m),
-      hydrodynamics::near_pairs(pairs, hydrodynamics::kDefaultLubricationCutoff, &exact));
+      hydrodynamics::make_near_pairs(pairs, hydrodynamics::kDefaultLubricationCutoff, &exact));
   core::Mat3 e = core::Mat3::Zero();
   e(0, 1) = e(1, 0) = 0.5;
   const hydrodynamics::Vec5 e5 = hydrodynamics::to_vec5(e);

@@ -129,7 +129,7 @@ def main() -> None:
         if failure:
             lines.append(f"\n## seed {seed}: STOPPED at t = {rec.t[-1]:.3f}: {failure}")
         rec.save(saved)
-        tab = analysis.summarize(rec, args.t_from)
+        tab = analysis.summarize(rec, args.t_from).table()
         tables.append(tab)
         recs.append(rec)
         cost = ("samples reused from an earlier run" if math.isnan(wall) else

@@ -79,7 +79,7 @@ double explicit_inverse_time(int n, double c, int reps) {
     MatrixXd m;
     hydrodynamics::assemble_far_mobility(n, pairs, m);
     MatrixXd g = m.llt().solve(MatrixXd::Identity(11 * n, 11 * n));
-    const auto near = hydrodynamics::near_pairs(pairs, hydrodynamics::kDefaultLubricationCutoff, &fn);
+    const auto near = hydrodynamics::make_near_pairs(pairs, hydrodynamics::kDefaultLubricationCutoff, &fn);
     for (size_t q = 0; q < near.pairs.size(); ++q) hydrodynamics::add_pair_block(near.pairs[q], near.delta[q], g);
     MatrixXd r(6 * n, 6 * n);
     for (int a = 0; a < n; ++a)
@@ -155,7 +155,7 @@ int main() {
           int k = 0;
           while (k < ev.size() && ev(k) < 0) ++k;
           neg = std::max(neg, k);
-          const auto near = hydrodynamics::near_pairs(box::find_pairs(dom.lattice(0.0), conf.x, 4.0), 4.0, &fn);
+          const auto near = hydrodynamics::make_near_pairs(box::find_pairs(dom.lattice(0.0), conf.x, 4.0), 4.0, &fn);
           MatrixXd g = MatrixXd::Zero(11 * n, 11 * n);
           for (int q = 0; q < n; ++q) g.block<11, 11>(11 * q, 11 * q) = hydrodynamics::far_mobility_self().inverse();
           for (size_t q = 0; q < near.pairs.size(); ++q) hydrodynamics::add_pair_block(near.pairs[q], near.delta[q], g);
@@ -163,7 +163,7 @@ int main() {
         } else {
           mu = std::min(mu, ev(0) * 6 * M_PI);
           const hydrodynamics::FarFieldResistance far(n, m);
-          gs = std::min(gs, min_eig(hydrodynamics::stokesian_grand(n, far, hydrodynamics::near_pairs(pairs, 4.0, &fn))) / (6 * M_PI));
+          gs = std::min(gs, min_eig(hydrodynamics::stokesian_grand(n, far, hydrodynamics::make_near_pairs(pairs, 4.0, &fn))) / (6 * M_PI));
         }
       }
     }

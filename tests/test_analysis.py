@@ -18,14 +18,14 @@ def test_rheology_formulas():
     H = np.array([[3.0, 12.0, 0.0], [8.0, 1.0, 0.0], [0.0, 0.0, -4.0]])
     r = analysis.rheology(H, 0.1)
     k = 3.0 / (4.0 * math.pi) * 0.1
-    assert r["eta_xy"] == pytest.approx(1 + k * 12.0, abs=1e-15)
-    assert r["eta_yx"] == pytest.approx(1 + k * 8.0, abs=1e-15)
-    assert r["phi1"] == pytest.approx(k * 2.0, abs=1e-15)
-    assert r["phi2"] == pytest.approx(k * 5.0, abs=1e-15)
-    assert (r["H_sym"], r["H_anti"]) == (10.0, 2.0)
+    assert r.eta_xy == pytest.approx(1 + k * 12.0, abs=1e-15)
+    assert r.eta_yx == pytest.approx(1 + k * 8.0, abs=1e-15)
+    assert r.phi1 == pytest.approx(k * 2.0, abs=1e-15)
+    assert r.phi2 == pytest.approx(k * 5.0, abs=1e-15)
+    assert (r.H_sym, r.H_anti, r.N1, r.N2) == (10.0, 2.0, 2.0, 5.0)
     # Einstein: H_xy = 10 pi / 3 gives 1 + 2.5 c.
     assert analysis.rheology(np.diag([0, 0, 0]) + 10 * math.pi / 3 * np.array(
-        [[0, 1, 0], [1, 0, 0], [0, 0, 0]]), 0.02)["eta_xy"] == pytest.approx(1.05, abs=1e-15)
+        [[0, 1, 0], [1, 0, 0], [0, 0, 0]]), 0.02).eta_xy == pytest.approx(1.05, abs=1e-15)
 
 
 def test_block_average():
@@ -100,7 +100,8 @@ def short_record():
 
 
 def test_summarize_short_run(short_record):
-    tab = analysis.summarize(short_record, t_from=0.0)
+    summary = analysis.summarize(short_record, t_from=0.0)
+    tab = summary.table()
     # The three contributions add up to the total in every component (the same samples,
     # summed in another order: 1e-12 of the size).
     for comp in ("xy", "yx", "N1", "N2"):
@@ -110,7 +111,10 @@ def test_summarize_short_run(short_record):
     assert tab["eta_xy"][0] == pytest.approx(
         1 + 3 / (4 * math.pi) * 0.05 * tab["H_xy[total]"][0], rel=1e-14)
     assert tab["min_gap"][0] == np.min(short_record.min_gap)
-    text = analysis.format_table(tab, "run")
+    # The typed fields are the table's entries.
+    assert summary.H["squirming"]["anti"] == tab["H_anti[squirming]"]
+    assert summary.U[2] == tab["U*_z"] and summary.eta_xy.mean == tab["eta_xy"].mean
+    text = analysis.format_table(summary, "run")
     assert "eta_xy" in text and text.startswith("run")
     with pytest.raises(ValueError, match="samples"):
         analysis.summarize(short_record, t_from=10.0)

@@ -42,11 +42,11 @@ def test_one_sphere_is_carried_unrotated_with_the_einstein_stresslet(hydrodynami
     assert np.abs(H - 20 * math.pi / 3 * E_EXT).max() < 1e-12 * 20 * math.pi / 3
     c = 0.1
     rheo = analysis.extensional_rheology(H, c)
-    assert abs(rheo["eta_E"] - (1 + 2.5 * c)) < 1e-12
-    assert abs(rheo["eta_2"] - (1 + 2.5 * c)) < 1e-12
+    assert abs(rheo.eta_E - (1 + 2.5 * c)) < 1e-12
+    assert abs(rheo.eta_2 - (1 + 2.5 * c)) < 1e-12
     shear = _scene([[1.0, 2.0, 3.0]], [[1.0, 0.0, 0.0]], dt=1e-3, **keys)
     Hs = StressEvaluator(shear)(np.array([[1.0, 2.0, 3.0]]), np.array([[1.0, 0.0, 0.0]])).mean()
-    assert abs(analysis.extensional_rheology(Hs, c)["eta_E"] - (1 + 2.5 * c)) > 0.2 * c
+    assert abs(analysis.extensional_rheology(Hs, c).eta_E - (1 + 2.5 * c)) > 0.2 * c
     es = Simulation(shear).advance(0.5).orientations[-1, 0]  # spun by Omega_inf = -z/2
     assert abs(es[1] + math.sin(0.25)) < 1e-9
 
@@ -84,7 +84,7 @@ def test_bottom_heavy_squirmer_turns_to_its_equilibrium_and_adds_its_stresslet()
     H = StressEvaluator(ext)(x, e).mean()
     expected = 20 * math.pi / 3 * E_EXT + 4 * math.pi * beta * b1 * (np.outer(e[0], e[0]) - np.eye(3) / 3)
     assert np.abs(H - expected).max() < 1e-10 * np.abs(expected).max()
-    eta_e = analysis.extensional_rheology(H, c)["eta_E"]
+    eta_e = analysis.extensional_rheology(H, c).eta_E
     assert abs(eta_e - (1 + 3 * c / (16 * math.pi) * (40 * math.pi / 3 + 4 * math.pi * beta * b1))) < 1e-10
     assert eta_e - (1 + 2.5 * c) > 0.5 * (3 * c / 16 * 4 * beta * b1)  # control: inert spheres
 

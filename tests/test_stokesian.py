@@ -93,7 +93,7 @@ def test_stokesian_periodic_lattice_viscosity_is_the_exact_one():
     c = 0.01
     sc = squirmers.Scene(n=64, c=c, Sq=0.0, initial="lattice", hydrodynamics="stokesian")
     x, e, t, _, _ = _core.stress.Rheometer(sc.to_core()).state()
-    eta = analysis.rheology(StressEvaluator(sc)(x, e, t).mean(), c)["eta_xy"]
+    eta = analysis.rheology(StressEvaluator(sc)(x, e, t).mean(), c).eta_xy
     exact = 1.024813
     assert abs(eta - exact) < 0.05 * abs(exact - 1 - 2.5 * c)
 

@@ -35,8 +35,8 @@ def test_dilute_lattice_tends_to_einstein(c):
     # |(eta - 1)/c - 2.5| <= 5c bounds it with margin and fails for any O(1) error.
     sc = squirmers.Scene(n=64, c=c, Sq=0.0, initial="lattice")
     r = static_rheology(sc, factorisation="lu")
-    assert abs((r["eta_xy"] - 1.0) / c - 2.5) <= 5.0 * c
-    assert r["eta_xy"] == pytest.approx(r["eta_yx"], abs=1e-14)
+    assert abs((r.rheology.eta_xy - 1.0) / c - 2.5) <= 5.0 * c
+    assert r.rheology.eta_xy == pytest.approx(r.rheology.eta_yx, abs=1e-14)
 
 
 @pytest.mark.parametrize("e", [(1.0, 0.0, 0.0), (0.6, -0.8, 0.0), (0.2, 0.3, -0.9)])
@@ -67,10 +67,10 @@ def test_aligned_squirmers_order_c_viscosity():
         # corrections enter at the next order, test_pairdb_engine.py checks them).
         sc = squirmers.Scene(n=8, c=c, Sq=1.0, beta=5.0, initial="lattice", squirming="solitary")
         r = static_rheology(sc, lattice_positions(sc), np.tile(e, (8, 1)))
-        dev[c] = (r["H_xy"] - h_sol) / h_sol
+        dev[c] = (r.rheology.H_xy - h_sol) / h_sol
         assert abs(dev[c]) < 0.5 * c
         k = 3 / (4 * math.pi) * c
-        assert r["eta_xy"] == pytest.approx(1 + k * h_sol, abs=k * abs(h_sol) * 0.5 * c)
+        assert r.rheology.eta_xy == pytest.approx(1 + k * h_sol, abs=k * abs(h_sol) * 0.5 * c)
     assert 8.0 < dev[1e-3] / dev[1e-4] < 12.0
 
 
@@ -148,8 +148,8 @@ def test_indefinite_R_needs_lu():
     sc = squirmers.Scene(n=64, c=0.05, Sq=0.0, initial="lattice")
     with pytest.raises(RuntimeError, match="not positive definite"):
         static_rheology(sc, factorisation="cholesky")
-    lu = static_rheology(sc, factorisation="lu")["eta_xy"]
-    assert static_rheology(sc)["eta_xy"] == lu
+    lu = static_rheology(sc, factorisation="lu").rheology.eta_xy
+    assert static_rheology(sc).rheology.eta_xy == lu
     assert lu > 1.0
 
 

@@ -142,7 +142,7 @@ TEST(Stokesian, TwoSpheresAreTheExactTwoSphereResistance) {
     MatrixXd m;
     hydrodynamics::assemble_far_mobility(2, pl, m);
     const hydrodynamics::FarFieldResistance far(2, m);
-    const MatrixXd g = hydrodynamics::stokesian_grand(2, far, hydrodynamics::near_pairs(pl, 25.0, &kExact));
+    const MatrixXd g = hydrodynamics::stokesian_grand(2, far, hydrodynamics::make_near_pairs(pl, 25.0, &kExact));
     const Mat22 exact = hydrodynamics::pair_grand(resistance::exact(s), d) + isolated_pair();
     EXPECT_LT((g - exact).norm() / exact.norm(), 1e-12) << s;
   }
@@ -164,7 +164,7 @@ TEST(Stokesian, TwoSquirmersAreThePairResult) {
     MatrixXd m;
     hydrodynamics::assemble_far_mobility(2, pl, m);
     const hydrodynamics::FarFieldResistance far(2, m);
-    const auto near = hydrodynamics::near_pairs(pl, 10.0, &kExact);
+    const auto near = hydrodynamics::make_near_pairs(pl, 10.0, &kExact);
     hydrodynamics::add_squirming(&far, near, model, e, 1.3, -0.7, got, &s_got);
     EXPECT_LT((got - want).cwiseAbs().maxCoeff(), 1e-12) << s;
     EXPECT_LT((s_got - s_want).cwiseAbs().maxCoeff(), 1e-12) << s;
@@ -258,14 +258,14 @@ TEST(Stokesian, GrandResistanceIsPositiveDefinite) {
     hydrodynamics::assemble_far_mobility(n, pairs, m);
     const hydrodynamics::FarFieldResistance far(n, m);
     const MatrixXd g = hydrodynamics::stokesian_grand(
-        n, far, hydrodynamics::near_pairs(pairs, hydrodynamics::kDefaultLubricationCutoff, &kExact));
+        n, far, hydrodynamics::make_near_pairs(pairs, hydrodynamics::kDefaultLubricationCutoff, &kExact));
     EXPECT_EQ(Eigen::LLT<MatrixXd>(g).info(), Eigen::Success);
     const double sd_min = Eigen::SelfAdjointEigenSolver<MatrixXd>(g, Eigen::EigenvaluesOnly).eigenvalues()(0);
 
     const double L = std::cbrt(4 * M_PI * n / (3 * c));
     const auto confp = dense_configuration(n, c, true, 12, gap_lub);
     const auto dom = box::Domain::lees_edwards(L, 1.0);
-    const auto near = hydrodynamics::near_pairs(
+    const auto near = hydrodynamics::make_near_pairs(
         box::find_pairs(dom.lattice(0.0), confp.x, hydrodynamics::kDefaultLubricationCutoff),
         hydrodynamics::kDefaultLubricationCutoff, &kExact);
     MatrixXd gl = MatrixXd::Zero(11 * n, 11 * n);

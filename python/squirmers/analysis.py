@@ -4,12 +4,14 @@ the kinds in the paper.
 Inputs are plain arrays or a ``squirmers.stress.RheologyRecord``. Tensors are (..., 3, 3),
 H in mu a^3 gamma-dot per particle. Figures need matplotlib (``pip install squirmers[plot]``).
 
-- ``rheology(H, c)``: eta_xy, eta_yx (3.2, 4.4), phi1, phi2 (4.5) and the symmetric and
-  antisymmetric parts (H_xy +- H_yx)/2.
+- ``rheology(H, c)``: a ShearRheology, eta_xy, eta_yx (3.2, 4.4), phi1, phi2 (4.5), the
+  symmetric and antisymmetric parts (H_xy +- H_yx)/2 and N1, N2;
+  ``extensional_rheology(H, c)``: an ExtensionalRheology (planar extension).
 - ``block_average(series)``: mean and standard error from block averages in time;
   ``seed_average(values)``: mean and standard error over independent runs.
 - ``summarize(record, t_from)``: time averages with errors of H, its three contributions,
-  the viscosities, U*, Omega* and the minimum gap, as a flat table (dict of (mean, error)).
+  the viscosities, U*, Omega* and the minimum gap, as a Summary of Estimates (mean, error);
+  ``Summary.table()`` is the same as a flat {name: Estimate} table.
 - ``pair_distribution``: p(r) (3.1) against the surface gap on a log axis, normalised so that
   a uniform distribution gives 1 exactly (the minimum-image cube included).
 - ``orientation_distribution``: p'(theta_i) (4.1), isotropy gives 1.
@@ -17,7 +19,9 @@ H in mu a^3 gamma-dot per particle. Figures need matplotlib (``pip install squir
 
 from __future__ import annotations
 
+import dataclasses
 import math
+from typing import Any, NamedTuple
 
 import numpy as np
 
@@ -28,37 +32,68 @@ from .stress import CONTRIBUTIONS, RheologyRecord
 # Stress -> rheology
 
 
-def rheology(H, c: float) -> dict:
-    """Viscometric functions of particle-averaged H (..., 3, 3) at volume fraction c:
-    eta_xy, eta_yx = 1 + (3/4pi) H_xy c, 1 + (3/4pi) H_yx c (in mu); phi1, phi2 =
-    (3/4pi)(H_xx - H_yy) c, (3/4pi)(H_yy - H_zz) c (in mu/gamma-dot); H_sym, H_anti =
-    (H_xy +- H_yx)/2."""
+class Estimate(NamedTuple):
+    """A mean and its standard error (0 where the value has none, e.g. a minimum)."""
+
+    mean: float
+    error: float
+
+
+@dataclasses.dataclass(frozen=True)
+class ShearRheology:
+    """Viscometric functions of a particle-averaged H in mu a^3 gamma-dot at volume fraction
+    c (floats, or arrays of the leading shape of H): H_xy, H_yx and H_sym, H_anti =
+    (H_xy +- H_yx)/2; N1 = H_xx - H_yy, N2 = H_yy - H_zz; eta_xy, eta_yx = 1 + (3/4pi) c
+    H_xy, 1 + (3/4pi) c H_yx (paper 3.2, 4.4, in mu); phi1, phi2 = (3/4pi) c N1,
+    (3/4pi) c N2 (4.5, in mu/gamma-dot)."""
+
+    H_xy: Any
+    H_yx: Any
+    H_sym: Any
+    H_anti: Any
+    N1: Any
+    N2: Any
+    eta_xy: Any
+    eta_yx: Any
+    phi1: Any
+    phi2: Any
+
+
+# The components of H that summarize tabulates (as H_<name>): name -> ShearRheology field.
+STRESS_COMPONENTS = {"xy": "H_xy", "yx": "H_yx", "sym": "H_sym", "anti": "H_anti",
+                     "N1": "N1", "N2": "N2"}
+
+
+def rheology(H, c: float) -> ShearRheology:
+    """ShearRheology of particle-averaged H (..., 3, 3) at volume fraction c."""
     H = np.asarray(H, dtype=float)
     k = 3.0 / (4.0 * math.pi) * c
-    return {
-        "H_xy": H[..., 0, 1],
-        "H_yx": H[..., 1, 0],
-        "H_sym": 0.5 * (H[..., 0, 1] + H[..., 1, 0]),
-        "H_anti": 0.5 * (H[..., 0, 1] - H[..., 1, 0]),
-        "eta_xy": 1.0 + k * H[..., 0, 1],
-        "eta_yx": 1.0 + k * H[..., 1, 0],
-        "phi1": k * (H[..., 0, 0] - H[..., 1, 1]),
-        "phi2": k * (H[..., 1, 1] - H[..., 2, 2]),
-    }
+    n1, n2 = H[..., 0, 0] - H[..., 1, 1], H[..., 1, 1] - H[..., 2, 2]
+    return ShearRheology(
+        H_xy=H[..., 0, 1], H_yx=H[..., 1, 0],
+        H_sym=0.5 * (H[..., 0, 1] + H[..., 1, 0]), H_anti=0.5 * (H[..., 0, 1] - H[..., 1, 0]),
+        N1=n1, N2=n2, eta_xy=1.0 + k * H[..., 0, 1], eta_yx=1.0 + k * H[..., 1, 0],
+        phi1=k * n1, phi2=k * n2)
 
 
-def extensional_rheology(H, c: float) -> dict:
-    """Planar-extension viscometric functions of particle-averaged H (..., 3, 3) in
-    mu a^3 eps-dot, for u = eps-dot (x, -y, 0) (docs/extension.md): the planar extensional
-    viscosity eta_E = (sigma_xx - sigma_yy)/eps-dot over its Newtonian 4 mu,
-    1 + (3c/16pi)(H_xx - H_yy), and the neutral-direction one, (sigma_zz - sigma_yy)/eps-dot
-    over its Newtonian 2 mu, 1 + (3c/8pi)(H_zz - H_yy). Both are 1 + 2.5c for isolated
+@dataclasses.dataclass(frozen=True)
+class ExtensionalRheology:
+    """Planar-extension viscometric functions for u = eps-dot (x, -y, 0) (docs/extension.md),
+    over their Newtonian values: eta_E = (sigma_xx - sigma_yy)/(4 mu eps-dot) =
+    1 + (3c/16pi)(H_xx - H_yy) and the neutral-direction eta_2 = (sigma_zz -
+    sigma_yy)/(2 mu eps-dot) = 1 + (3c/8pi)(H_zz - H_yy). Both are 1 + 2.5c for isolated
     spheres (S = (20pi/3) E)."""
+
+    eta_E: Any
+    eta_2: Any
+
+
+def extensional_rheology(H, c: float) -> ExtensionalRheology:
+    """ExtensionalRheology of particle-averaged H (..., 3, 3) in mu a^3 eps-dot."""
     H = np.asarray(H, dtype=float)
-    return {
-        "eta_E": 1.0 + 3.0 * c / (16.0 * math.pi) * (H[..., 0, 0] - H[..., 1, 1]),
-        "eta_2": 1.0 + 3.0 * c / (8.0 * math.pi) * (H[..., 2, 2] - H[..., 1, 1]),
-    }
+    return ExtensionalRheology(
+        eta_E=1.0 + 3.0 * c / (16.0 * math.pi) * (H[..., 0, 0] - H[..., 1, 1]),
+        eta_2=1.0 + 3.0 * c / (8.0 * math.pi) * (H[..., 2, 2] - H[..., 1, 1]))
 
 
 def block_average(series, n_blocks: int = 8) -> tuple[np.ndarray, np.ndarray]:
@@ -83,42 +118,66 @@ def seed_average(values) -> tuple[np.ndarray, np.ndarray]:
     return a.mean(axis=0), a.std(axis=0, ddof=1) / math.sqrt(a.shape[0])
 
 
-def summarize(record: RheologyRecord, t_from: float = 20.0, n_blocks: int = 8) -> dict:
-    """Time averages over t >= t_from with block-average errors: a flat table
-    {name: (mean, error)} of H and its contributions (xy, yx, sym, anti, N1 = xx - yy,
-    N2 = yy - zz), eta_xy, eta_yx, phi1, phi2, U*, Omega* components and the minimum gap
-    (its minimum, no error)."""
+@dataclasses.dataclass(frozen=True)
+class Summary:
+    """Time averages of a record with block-average errors (``summarize``).
+
+    H: {"total", "shearing", "squirming", "bottom_heaviness": {component: Estimate}} with the
+    components of STRESS_COMPONENTS (H_xy, H_yx, H_sym, H_anti, N1, N2 in mu a^3 gamma-dot);
+    eta_xy, eta_yx, phi1, phi2 of the total; U, Omega: (x, y, z) Estimates of the particle
+    averages of U*, Omega*; min_gap: the smallest surface gap of the record (no error)."""
+
+    H: dict[str, dict[str, Estimate]]
+    eta_xy: Estimate
+    eta_yx: Estimate
+    phi1: Estimate
+    phi2: Estimate
+    U: tuple[Estimate, Estimate, Estimate]
+    Omega: tuple[Estimate, Estimate, Estimate]
+    min_gap: float
+
+    def table(self) -> dict[str, Estimate]:
+        """The flat table {name: Estimate} that ``format_table`` prints and run summaries
+        store: H_<component>[<part>], eta_xy, eta_yx, phi1, phi2, U*_x ..., Omega*_z,
+        min_gap."""
+        out = {f"H_{k}[{part}]": v for part, comps in self.H.items() for k, v in comps.items()}
+        out.update(eta_xy=self.eta_xy, eta_yx=self.eta_yx, phi1=self.phi1, phi2=self.phi2)
+        for label, vec in (("U*", self.U), ("Omega*", self.Omega)):
+            out.update({f"{label}_{ax}": v for ax, v in zip("xyz", vec)})
+        out["min_gap"] = Estimate(self.min_gap, 0.0)
+        return out
+
+
+def summarize(record: RheologyRecord, t_from: float = 20.0, n_blocks: int = 8) -> Summary:
+    """Summary of the samples of record with t >= t_from, errors from n_blocks blocks."""
     sel = record.t >= t_from - 1e-9
     if sel.sum() < n_blocks:
         raise ValueError(f"only {int(sel.sum())} samples at t >= {t_from}")
+
+    def estimate(series) -> Estimate:
+        m, e = block_average(series, n_blocks)
+        return Estimate(float(m), float(e))
+
     c = record.scene.c
-    out: dict[str, tuple[float, float]] = {}
-    series = {"total": record.total[sel]}
-    for name in CONTRIBUTIONS:
-        series[name] = record.contribution(name)[sel]
-    for name, H in series.items():
-        comps = {
-            "xy": H[:, 0, 1], "yx": H[:, 1, 0],
-            "sym": 0.5 * (H[:, 0, 1] + H[:, 1, 0]), "anti": 0.5 * (H[:, 0, 1] - H[:, 1, 0]),
-            "N1": H[:, 0, 0] - H[:, 1, 1], "N2": H[:, 1, 1] - H[:, 2, 2],
-        }
-        for k, v in comps.items():
-            m, e = block_average(v, n_blocks)
-            out[f"H_{k}[{name}]"] = (float(m), float(e))
-    r = rheology(record.total[sel], c)
-    for k in ("eta_xy", "eta_yx", "phi1", "phi2"):
-        m, e = block_average(r[k], n_blocks)
-        out[k] = (float(m), float(e))
-    for label, arr in (("U*", record.U[sel]), ("Omega*", record.W[sel])):
-        m, e = block_average(arr, n_blocks)
-        for i, ax in enumerate("xyz"):
-            out[f"{label}_{ax}"] = (float(m[i]), float(e[i]))
-    out["min_gap"] = (float(np.min(record.min_gap)), 0.0)
-    return out
+    parts = {"total": record.total[sel]}
+    parts.update({name: record.contribution(name)[sel] for name in CONTRIBUTIONS})
+    H = {}
+    for part, series in parts.items():
+        r = rheology(series, c)
+        H[part] = {k: estimate(getattr(r, field)) for k, field in STRESS_COMPONENTS.items()}
+    total = rheology(parts["total"], c)
+    U, W = record.U[sel], record.W[sel]
+    return Summary(H=H, eta_xy=estimate(total.eta_xy), eta_yx=estimate(total.eta_yx),
+                   phi1=estimate(total.phi1), phi2=estimate(total.phi2),
+                   U=tuple(estimate(U[:, i]) for i in range(3)),
+                   Omega=tuple(estimate(W[:, i]) for i in range(3)),
+                   min_gap=float(np.min(record.min_gap)))
 
 
-def format_table(table: dict, title: str = "") -> str:
-    """A summary table as aligned text lines 'name  mean  +- error'."""
+def format_table(table: dict[str, Estimate] | Summary, title: str = "") -> str:
+    """A summary table (or a Summary) as aligned text lines 'name  mean  +- error'."""
+    if isinstance(table, Summary):
+        table = table.table()
     lines = [title] if title else []
     width = max(len(k) for k in table)
     for k, (m, e) in table.items():
@@ -291,18 +350,17 @@ def plot_orientation_distribution(curves: dict, axis: int = 0, ax=None):
     return fig
 
 
-def plot_stress_contributions(tables: dict, ax=None):
+def plot_stress_contributions(summaries: dict[str, Summary], ax=None):
     """Paper figures 15, 27: symmetric and antisymmetric H_xy split into shearing, squirming
-    and bottom-heaviness, for several runs. tables: {label: summarize(...) table}."""
+    and bottom-heaviness, for several runs: {label: summarize(...)}."""
     fig, ax = _axes(ax)
     parts = ("total", *CONTRIBUTIONS)
-    labels = list(tables)
+    labels = list(summaries)
     width = 0.8 / (2 * len(parts))
     for k, part in enumerate(parts):
         for s, comp in enumerate(("sym", "anti")):
-            key = f"H_{comp}[{part}]"
-            m = [tables[lab][key][0] for lab in labels]
-            e = [tables[lab][key][1] for lab in labels]
+            m = [summaries[lab].H[part][comp].mean for lab in labels]
+            e = [summaries[lab].H[part][comp].error for lab in labels]
             pos = np.arange(len(labels)) + (2 * k + s - len(parts)) * width
             ax.bar(pos, m, width, yerr=e, label=f"{part} ({comp})")
     ax.set_xticks(np.arange(len(labels)))
@@ -339,6 +397,7 @@ def plot_stress_series(record: RheologyRecord, ax=None):
 
 
 __all__ = [
+    "STRESS_COMPONENTS", "Estimate", "ExtensionalRheology", "ShearRheology", "Summary",
     "block_average", "extensional_rheology", "format_table", "gap_bins", "mean_orientation",
     "minimum_image_shell_volume", "orientation_distribution", "pair_distribution",
     "pair_gaps", "plot_orientation_distribution", "plot_pair_distribution",

@@ -19,12 +19,16 @@ from __future__ import annotations
 
 import dataclasses
 import json
+from typing import TYPE_CHECKING
 
 import numpy as np
 
 from . import _core
 from .dynamics import _EngineCounters
 from .scene import Scene
+
+if TYPE_CHECKING:
+    from .analysis import ShearRheology
 
 PIECES = tuple(_core.stress.PIECES)
 #: The paper's three contributions as the pieces each sums, and the stresslet's pieces (the
@@ -122,13 +126,24 @@ def particle_stress(scene: Scene, positions, orientations, t: float = 0.0,
     return StressEvaluator(scene, factorisation)(positions, orientations, t)
 
 
+@dataclasses.dataclass(frozen=True)
+class StaticRheology:
+    """The instantaneous rheology of one configuration: H, the particle average of H_i
+    (3, 3, mu a^3 gamma-dot); contributions, the particle averages of "shearing",
+    "squirming" and "bottom_heaviness" (3, 3 each, adding up to H); rheology, their
+    viscometric functions (squirmers.analysis.ShearRheology, floats); min_gap, the
+    smallest surface gap."""
+
+    H: np.ndarray
+    contributions: dict[str, np.ndarray]
+    rheology: ShearRheology
+    min_gap: float
+
+
 def static_rheology(scene: Scene, positions=None, orientations=None, t: float = 0.0,
-                    factorisation: str = "auto") -> dict:
-    """Instantaneous rheology of one configuration, without time stepping: the particle
-    average of H (3, 3) as "H", of its three contributions ("shearing", "squirming",
-    "bottom_heaviness"), and eta_xy, eta_yx, phi1, phi2, H_sym, H_anti
-    (``squirmers.analysis.rheology``). Without positions, the scene's own initial state
-    (lattice, random or explicit) is used."""
+                    factorisation: str = "auto") -> StaticRheology:
+    """StaticRheology of one configuration, without time stepping. Without positions, the
+    scene's own initial state (lattice, random or explicit) is used."""
     from .analysis import rheology
 
     if positions is None:
@@ -139,11 +154,10 @@ def static_rheology(scene: Scene, positions=None, orientations=None, t: float = 
     else:
         x, e = positions, orientations
     p = StressEvaluator(scene, factorisation)(x, e, t)
-    out = {"H": p.mean(), "min_gap": p.min_gap}
-    for name in CONTRIBUTIONS:
-        out[name] = p.contribution(name).mean(axis=0)
-    out.update({k: float(v) for k, v in rheology(out["H"], scene.c).items()})
-    return out
+    H = p.mean()
+    return StaticRheology(
+        H=H, contributions={name: p.contribution(name).mean(axis=0) for name in CONTRIBUTIONS},
+        rheology=rheology(H, scene.c), min_gap=float(p.min_gap))
 
 
 @dataclasses.dataclass(frozen=True)
@@ -227,4 +241,4 @@ class Rheometer(_EngineCounters):
 
 
 __all__ = ["CONTRIBUTIONS", "PIECES", "ParticleStress", "Rheometer", "RheologyRecord",
-           "StressEvaluator", "particle_stress", "static_rheology"]
+           "StaticRheology", "StressEvaluator", "particle_stress", "static_rheology"]

@@ -54,7 +54,7 @@ def summarize(path: str | Path) -> dict[str, float]:
     if record is not None and w >= 2:
         # Block averages: 8 blocks (analysis' default) when the window has 8 frames or more.
         table = analysis.summarize(record, t_from=float(t[window][0]), n_blocks=min(8, w))
-        for k, (mean, err) in table.items():
+        for k, (mean, err) in table.table().items():
             rheo[k] = mean
             rheo[f"{k}_err"] = err
     return {

@@ -9,7 +9,7 @@ using core::Vec3;
 using Eigen::MatrixXd;
 using Eigen::VectorXd;
 
-NearPairs near_pairs(const box::PairList& pairs, double r_lub, const ResistanceFunctions* exact,
+NearPairs make_near_pairs(const box::PairList& pairs, double r_lub, const ResistanceFunctions* exact,
                      bool far_blocks, bool delta_blocks) {
   NearPairs out;
   for (const auto& p : pairs) {

@@ -40,7 +40,7 @@ struct NearPairs {
   // assembly of the lubrication model sums.
   ResistanceScalars lubrication(size_t k) const { return lubrication_scalars(exact[k], far_scalars[k]); }
 };
-NearPairs near_pairs(const box::PairList& pairs, double r_lub, const ResistanceFunctions* exact,
+NearPairs make_near_pairs(const box::PairList& pairs, double r_lub, const ResistanceFunctions* exact,
                      bool far_blocks = true, bool delta_blocks = true);
 // Adds the blocks a NearPairs was built without (far; delta needs the exact scalars).
 void add_near_blocks(NearPairs& near, bool far_blocks, bool delta_blocks);

@@ -17,23 +17,23 @@ LubricationModel::LubricationModel(const ModelSpec& spec, ResistanceFunctions ex
 void LubricationModel::evaluate_scalars(std::vector<ResistanceScalars>& out) const {
   // The listed pairs are the near pairs (the pair range is r_lub): their exact and far
   // scalars once, for R and for the squirming.
-  near_ = near_pairs(pairs_, pair_range(), &functions(), false, false);
-  out.resize(near_.pairs.size());
-  for (size_t k = 0; k < out.size(); ++k) out[k] = near_.lubrication(k);
+  near_pairs_ = make_near_pairs(pairs_, pair_range(), &functions(), false, false);
+  out.resize(near_pairs_.pairs.size());
+  for (size_t k = 0; k < out.size(); ++k) out[k] = near_pairs_.lubrication(k);
 }
 
-const NearPairs& LubricationModel::near() const {
-  scalars();  // builds near_ for this update
-  return near_;
+const NearPairs& LubricationModel::near_pairs() const {
+  scalars();  // builds near_pairs_ for this update
+  return near_pairs_;
 }
 
 void LubricationModel::add_squirming(const forcing::SquirmingModel& squirming, double B1, double B2,
                                      Eigen::Ref<Eigen::VectorXd> fl, RowMatX5* stresslet) const {
-  near();
-  add_near_blocks(near_, squirming.uses_pairs(), !squirming.uses_pairs());
+  near_pairs();
+  add_near_blocks(near_pairs_, squirming.uses_pairs(), !squirming.uses_pairs());
   // No far field: a far squirmer is the isolated sphere with intrinsic velocity V (its source
   // dipole alone, without the Stokeslet it comes with, would not be a better far field).
-  hydrodynamics::add_squirming(nullptr, near_, squirming, e_, B1, B2, fl, stresslet);
+  hydrodynamics::add_squirming(nullptr, near_pairs_, squirming, e_, B1, B2, fl, stresslet);
 }
 
 }  // namespace squirmers::hydrodynamics

@@ -22,8 +22,8 @@ class LubricationModel final : public PairwiseModel {
 
  private:
   void evaluate_scalars(std::vector<ResistanceScalars>& out) const override;
-  const NearPairs& near() const;
-  mutable NearPairs near_;  // of the last update (built with the scalars)
+  const NearPairs& near_pairs() const;
+  mutable NearPairs near_pairs_;  // of the last update (built with the scalars)
 };
 
 }  // namespace squirmers::hydrodynamics

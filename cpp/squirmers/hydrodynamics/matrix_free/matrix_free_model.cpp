@@ -61,7 +61,7 @@ void MatrixFreeModel::update(box::ConstRefX3 x, box::ConstRefX3 e, const box::La
   list_pairs(x, e, lattice);
   const auto t0 = std::chrono::steady_clock::now();
   far_.update(x, lattice);
-  near_ = near_pairs(pairs_, r_lub_, &exact_, false, true);
+  near_pairs_ = make_near_pairs(pairs_, r_lub_, &exact_, false, true);
   // L: the near pairs' uu blocks (6N × 6N, both triangles); Ŝ = L + P M̃⁻¹ Pᵀ (lower).
   const Mat11& self = far_.self_block();
   self_llt_.compute(self);
@@ -70,17 +70,17 @@ void MatrixFreeModel::update(box::ConstRefX3 x, box::ConstRefX3 e, const box::La
   m0_ = self(0, 0);
   const Eigen::Matrix<double, 6, 6> self_resistance = self.inverse().topLeftCorner<6, 6>();
   std::vector<Eigen::Triplet<double>> tl, ts;
-  tl.reserve(144 * near_.pairs.size());
-  ts.reserve(72 * near_.pairs.size() + 21 * n_);
-  for (size_t q = 0; q < near_.pairs.size(); ++q) {
-    const auto& p = near_.pairs[q];
+  tl.reserve(144 * near_pairs_.pairs.size());
+  ts.reserve(72 * near_pairs_.pairs.size() + 21 * n_);
+  for (size_t q = 0; q < near_pairs_.pairs.size(); ++q) {
+    const auto& p = near_pairs_.pairs[q];
     const int idx[2] = {p.i, p.j};
     for (int a = 0; a < 2; ++a)
       for (int c = 0; c < 2; ++c)
         for (int col = 0; col < 6; ++col)
           for (int row = 0; row < 6; ++row) {
             const int r = 6 * idx[a] + row, s = 6 * idx[c] + col;
-            const double value = near_.delta[q](K * a + row, K * c + col);
+            const double value = near_pairs_.delta[q](K * a + row, K * c + col);
             tl.emplace_back(r, s, value);
             if (r >= s && p.r < kMatrixFreeNearResistanceRange) ts.emplace_back(r, s, value);
           }
@@ -169,11 +169,11 @@ VectorXd MatrixFreeModel::far_solve(const VectorXd& v, VectorXd& x0, double tol,
 
 VectorXd MatrixFreeModel::near_times(const VectorXd& v) const {
   VectorXd g = VectorXd::Zero(v.size());
-  for (size_t q = 0; q < near_.pairs.size(); ++q) {
-    const auto& p = near_.pairs[q];
+  for (size_t q = 0; q < near_pairs_.pairs.size(); ++q) {
+    const auto& p = near_pairs_.pairs[q];
     Eigen::Matrix<double, 2 * K, 1> vp;
     vp << v.segment<K>(K * p.i), v.segment<K>(K * p.j);
-    const Eigen::Matrix<double, 2 * K, 1> w = near_.delta[q] * vp;
+    const Eigen::Matrix<double, 2 * K, 1> w = near_pairs_.delta[q] * vp;
     g.segment<K>(K * p.i) += w.head<K>();
     g.segment<K>(K * p.j) += w.tail<K>();
   }
@@ -206,8 +206,8 @@ void MatrixFreeModel::add_squirming(const forcing::SquirmingModel& squirming, do
                                     Eigen::Ref<VectorXd> fl, RowMatX5* stresslet) const {
   // The squirming model and the near pairs as the lubrication model has them (R_far = the
   // isolated spheres), then the far field's (M∞)⁻¹ V minus the isolated part (near_pairs.hpp).
-  add_near_blocks(near_, squirming.uses_pairs(), true);
-  hydrodynamics::add_squirming(nullptr, near_, squirming, e_, B1, B2, fl, stresslet);
+  add_near_blocks(near_pairs_, squirming.uses_pairs(), true);
+  hydrodynamics::add_squirming(nullptr, near_pairs_, squirming, e_, B1, B2, fl, stresslet);
   const VectorXd v = squirming_velocity(e_, B1, B2);
   // The force balance's right-hand side at solver_tol, the stress's (stresslet wanted) exact.
   const double tol = stresslet ? std::min(tol_, kMatrixFreeExactTol) : tol_;
@@ -287,7 +287,7 @@ void MatrixFreeModel::velocity_stresslets(const MatrixXd& u, std::vector<RowMatX
 }
 
 long MatrixFreeModel::memory() const {
-  long near = static_cast<long>(near_.pairs.size()) * static_cast<long>(sizeof(Mat22) + sizeof(box::Pair));
+  long near = static_cast<long>(near_pairs_.pairs.size()) * static_cast<long>(sizeof(Mat22) + sizeof(box::Pair));
   near += static_cast<long>(l_.nonZeros()) * 12;
   const long factor = (static_cast<long>(schur_.matrixL().nestedExpression().nonZeros()) +
                        static_cast<long>(near_far_.matrixL().nestedExpression().nonZeros())) * 12;

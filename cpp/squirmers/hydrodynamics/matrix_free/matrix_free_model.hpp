@@ -111,7 +111,7 @@ class MatrixFreeModel final : public Model {
   ResistanceFunctions exact_;
   double r_lub_, tol_;
   mutable EwaldOperator far_;
-  mutable NearPairs near_;  // far blocks added on demand (squirming with pairs)
+  mutable NearPairs near_pairs_;  // far blocks added on demand (squirming with pairs)
   Eigen::SparseMatrix<double> l_;                                   // L (6N × 6N)
   Eigen::SimplicialLLT<Eigen::SparseMatrix<double>, Eigen::Lower> schur_;  // Ŝ
   Eigen::LLT<Mat11> self_llt_;

@@ -37,7 +37,7 @@ void StokesianModel::update(box::ConstRefX3 x, box::ConstRefX3 e, const box::Lat
   x_ = x;
   lattice_ = lattice;
   far_.reset();
-  near_.reset();
+  near_pairs_.reset();
   lu_.reset();
 }
 
@@ -55,13 +55,13 @@ const FarFieldResistance& StokesianModel::far() const {
   return *far_;
 }
 
-const NearPairs& StokesianModel::near() const {
-  if (!near_) {
+const NearPairs& StokesianModel::near_pairs() const {
+  if (!near_pairs_) {
     const auto t0 = std::chrono::steady_clock::now();
-    near_ = near_pairs(pairs_, r_lub_, &exact_);
+    near_pairs_ = make_near_pairs(pairs_, r_lub_, &exact_);
     timings_.assembly += seconds_since(t0);
   }
-  return *near_;
+  return *near_pairs_;
 }
 
 void StokesianModel::add_strain_force(const Vec5& e, Eigen::Ref<VectorXd> fl) const {
@@ -69,7 +69,7 @@ void StokesianModel::add_strain_force(const Vec5& e, Eigen::Ref<VectorXd> fl) co
   VectorXd e_stack(5 * n_);
   for (int k = 0; k < n_; ++k) e_stack.segment<5>(5 * k) = e;
   fl += far().ue_times(e_stack);
-  const NearPairs& nb = near();
+  const NearPairs& nb = near_pairs();
   for (size_t k = 0; k < nb.pairs.size(); ++k) {
     const auto& p = nb.pairs[k];
     const Mat22& b = nb.delta[k];
@@ -81,16 +81,16 @@ void StokesianModel::add_strain_force(const Vec5& e, Eigen::Ref<VectorXd> fl) co
 
 void StokesianModel::add_squirming(const forcing::SquirmingModel& squirming, double B1, double B2,
                                    Eigen::Ref<VectorXd> fl, RowMatX5* stresslet) const {
-  near();
-  add_near_blocks(*near_, squirming.uses_pairs(), true);
-  hydrodynamics::add_squirming(&far(), *near_, squirming, e_, B1, B2, fl, stresslet);
+  near_pairs();
+  add_near_blocks(*near_pairs_, squirming.uses_pairs(), true);
+  hydrodynamics::add_squirming(&far(), *near_pairs_, squirming, e_, B1, B2, fl, stresslet);
   if (squirming.uses_pairs())  // the solitary model has no squirming interactions
     add_far_source_dipoles(lattice_, x_, e_, pairs_, range_, r_lub_, B1, fl, stresslet);
 }
 
 void StokesianModel::solve(const MatrixXd& b, MatrixXd& u, bool) {
   const FarFieldResistance& f = far();
-  const NearPairs& nb = near();
+  const NearPairs& nb = near_pairs();
   auto t0 = std::chrono::steady_clock::now();
   if (!lu_) {
     std::vector<Eigen::Triplet<double>> t;
@@ -124,7 +124,7 @@ void StokesianModel::solve(const MatrixXd& b, MatrixXd& u, bool) {
 
 VectorXd StokesianModel::grand_times(const VectorXd& v) const {
   VectorXd g = far().apply(v);
-  const NearPairs& nb = near();
+  const NearPairs& nb = near_pairs();
   for (size_t k = 0; k < nb.pairs.size(); ++k) {
     const auto& p = nb.pairs[k];
     Eigen::Matrix<double, 2 * K, 1> vp;

@@ -41,7 +41,7 @@ class StokesianModel final : public Model {
 
  private:
   const FarFieldResistance& far() const;  // (M∞)⁻¹ of this update
-  const NearPairs& near() const;          // with the R2B − R2B∞ blocks
+  const NearPairs& near_pairs() const;   // with the R2B − R2B∞ blocks
   // R_grand·v (11N) for v in the 11N layout (particle k at 11k: (U*, Ω*) then −E).
   Eigen::VectorXd grand_times(const Eigen::VectorXd& v) const;
 
@@ -49,7 +49,7 @@ class StokesianModel final : public Model {
   double r_lub_, range_, ewald_tol_;
   std::optional<FastEwaldPlan> plan_;  // of the lattice volume of the first periodic update
   mutable std::optional<FarFieldResistance> far_;
-  mutable std::optional<NearPairs> near_;
+  mutable std::optional<NearPairs> near_pairs_;
   std::optional<Eigen::PartialPivLU<Eigen::MatrixXd>> lu_;  // of I + S·L
   Eigen::SparseMatrix<double> l_;                            // L (6N × 6N)
 };
