@@ -45,7 +45,7 @@ RowMatX3 random_positions(int n, double c, std::uint64_t seed, double& L, double
 }  // namespace
 
 TEST(EwaldKernel, UnboundedJetReproducesTheClosedForms) {
-  // The operator formulas of fts_operator_blocks.hpp with g = 1/r are term by term the closed
+  // The operator formulas (docs/dynamics.md) with g = 1/r are term by term the closed
   // forms of far_field_mobility.cpp; both are sums of O(10) terms of size ≤ 1/r, so they agree
   // to a few ulp of the largest entry: 1e-14 relative.
   for (const Vec3 x : {Vec3(2.1, 0.3, -0.4), Vec3(-1.0, 3.0, 2.0), Vec3(0.0, 0.0, 5.0)}) {

@@ -1,23 +1,14 @@
 // Stokes boundary element solver for one sphere or two equal spheres (radius a = 1,
-// viscosity μ = 1), squirming.md §4.
-//
-// Direct (single + double layer) formulation for the exterior flow, collocated at the
-// nodes of curved quadratic elements (element.hpp). For x0 on a surface, with the traction
-// f = σ·n (n out of the sphere, into the fluid) unknown and the surface velocity u given,
-//     ½ u(x0) = −(1/8π) ∫ G(x0, x)·f(x) dS + (1/8π) PV∫ u(x)·K(x0, x) dS      (all surfaces)
-// With PV∫_own K dS = −4π I and ∫_other K dS = 0 (x0 outside) the double layer is
-// singularity-subtracted, giving the collocation system
-//     Σ_j S_ij f_j = Σ_j D_ij u_j − 8π u_i,   D_ii includes −∫_all K(x_i, x) dS.
-// f ∝ n on one sphere is a null vector of the single layer; the rank-one deflation
-// S_ij += n_i w_j n_jᵀ (w_j = ∫ N_j dS) selects the solution with ∫ n·f dS = 0 on each
-// sphere (it changes no force, torque or traceless stresslet).
-//
-// Two spheres: sphere 2's mesh is the mirror image of sphere 1's through the mid-plane
-// (M = I − 2ddᵀ), so with g2 = M f2 the system is [[A, C], [C, A]] and splits into
-// (A ± C)(f1 ± g2) = r1 ± M r2: two half-size LU factorisations, one-quarter of the work of
-// the full system; only sphere 1's rows are assembled. Any pair of centres is allowed.
-//
+// viscosity μ = 1), squirming.md §4. Direct (single + double layer) formulation for the
+// exterior flow, collocated at the nodes of curved quadratic elements (element.hpp): for x0
+// on a surface, the traction f = σ·n unknown (n into the fluid), the surface velocity u given,
+//     ½ u(x0) = −(1/8π) ∫ G(x0, x)·f(x) dS + (1/8π) PV∫ u(x)·K(x0, x) dS      (all surfaces),
+// singularity-subtracted to the collocation system
+//     Σ_j S_ij f_j = Σ_j D_ij u_j − 8π u_i,   D_ii includes −∫_all K(x_i, x) dS,
+// with a rank-one deflation of the single layer's null vector f ∝ n. Two spheres: sphere 2's
+// mesh mirrors sphere 1's, so the system splits into two half-size LU factorisations.
 // One factorisation serves any number of right-hand sides (solve()).
+// The subtraction, the deflation, the mirror split and why: docs/bem.md, "Method (and why)".
 #pragma once
 
 #include <Eigen/LU>

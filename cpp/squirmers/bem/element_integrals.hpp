@@ -3,18 +3,11 @@
 //   Stokeslet   G(x0, x) = I/ρ + r rᵀ/ρ³
 //   stresslet   K(x0, x) = T_ijk n_k = −6 (r·n) r rᵀ / ρ⁵
 // S_k = ∫ N_k G dS, D_k = ∫ N_k K dS, Ksum = ∫ K dS (for the singularity subtraction).
-//
-// Quadrature (docs/bem.md gives the measured accuracy):
-//   singular (x0 is node `local` of the element): the reference triangle is split at x0 and
-//     each piece is integrated with the Duffy rule (n_duffy² = 144 points; the angular
-//     integrand has complex poles at distance ~½ of the piece, Gauss error ~ 2.4^(−2n) =
-//     7e-10 for n = 12, test_bem.cpp), which cancels the 1/ρ of G
-//     and of K (on a sphere r·n = ρ²/2, so K = −3 r rᵀ/ρ³ is only weakly singular);
-//   otherwise: with R = dist(x0, piece)/size(piece), the collapsed Gauss rule of order
-//     3 (R ≥ 6), 4 (R ≥ 3) or 6 (R ≥ 1.5); closer pieces are split into four, recursively
-//     (adaptive subdivision for the near-singular case, e.g. across a narrow gap). Gauss
-//     error for a 1/ρ kernel ~ (4R)^(−2n): ≤ 5e-9 at each tier's lower limit; measured effect
-//     on the resistance functions ≤ 3e-6 against tiers twice as strict (docs/bem.md).
+// Quadrature: singular (x0 is node `local` of the element), the reference triangle split at
+// x0 and the Duffy rule (n_duffy² = 144 points) on each piece; otherwise the collapsed Gauss
+// rule of order 3, 4 or 6 for R = dist(x0, piece)/size(piece) ≥ 6, 3, 1.5, closer pieces
+// split into four, recursively. The error estimates and the measured accuracy: docs/bem.md,
+// "Method (and why)", "The quadrature".
 #pragma once
 
 #include <array>

@@ -1,22 +1,13 @@
 // Closed-form boundary data (stimson_jeffery.hpp) of the problems behind the axisymmetric
 // pair functions: sphere 1 (ξ = +ξ0, z > 0) translating, or squirming with e = ±ẑ; sphere
-// 2 held. No quadrature: every coefficient is a closed form in n and ξ0.
-//
-// From the generating function (cosh ξ − μ)^(−1/2) = √2 Σ_{k≥0} e^{−(k+½)ξ} P_k(μ) (ξ > 0),
-// its ξ-derivatives, and (1 − μ²) Σ q_k P_k = Σ_n n(n+1) [q_{n−1}/(2n−1) − q_{n+1}/(2n+3)]
-// C_{n+1} (from μP_k and (1 − μ²)P_k' in P_{k±1}), with E_n = e^{−(n+½)ξ0}:
-//
+// 2 held. No quadrature: every coefficient is a closed form in n and ξ0 (E_n = e^{−(n+½)ξ0}):
 //   (1 − μ²)(cosh ξ0 − μ)^(−1/2) = Σ H1_n C_{n+1},  H1_n = √2 n(n+1) E_n [2(2n+1) sinh ξ0 + 4 cosh ξ0] / ((2n−1)(2n+3))
 //   (1 − μ²)(cosh ξ0 − μ)^(−3/2) = Σ H3_n C_{n+1},  H3_n = 2√2 n(n+1) E_n
 //   (1 − μ²)(cosh ξ0 − μ)^(−5/2) = Σ H5_n C_{n+1},  H5_n = (4√2 / (3 sinh ξ0)) n(n+1)(n+½) E_n
-//
-// (the differences q_{n−1}/(2n−1) − q_{n+1}/(2n+3) are done by hand, so no digits cancel).
-//
-// On a held sphere with no normal velocity ψ = 0 (it meets the axis, where ψ = 0), and the
-// tangential velocity along e_η is u_η = ∂_ξψ / (ρ h), h = c / (cosh ξ − μ) the scale factor
-// ((ξ, η) → (z, ρ) reverses orientation), so the data are f = 0, g = c² sin η (cosh ξ0 − μ)^(−1/2) u_η.
-// On sphere 1, e_η = e_θ̃ with θ̃ its polar angle from +ẑ:
-//   sin θ̃ = sinh ξ0 sin η / (cosh ξ0 − μ),   cos θ̃ = (μ cosh ξ0 − 1) / (cosh ξ0 − μ).
+// A held sphere's tangential velocity u_η gives f = 0, g = c² sin η (cosh ξ0 − μ)^(−1/2) u_η;
+// on sphere 1, sin θ̃ = sinh ξ0 sin η / (cosh ξ0 − μ), cos θ̃ = (μ cosh ξ0 − 1) / (cosh ξ0 − μ).
+// The derivation (the generating function, the sign of u_η): docs/pairdb.md, "The
+// Stimson–Jeffery series in detail".
 #pragma once
 
 #include "squirmers/bispherical/stimson_jeffery.hpp"

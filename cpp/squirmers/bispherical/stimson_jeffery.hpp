@@ -1,31 +1,16 @@
 // Axisymmetric Stokes flow about two equal spheres held on the z axis: the Stimson–Jeffery
 // (1926) stream-function series in bispherical coordinates (coordinates.hpp), solved mode
-// by mode for any boundary data on the two spheres.
-//
-// Stream function (u_z = ρ⁻¹ ∂ψ/∂ρ, u_ρ = −ρ⁻¹ ∂ψ/∂z), the general solution of E⁴ψ = 0
-// regular in the fluid and at infinity:
-//
+// by mode for any boundary data on the two spheres. Units μ = a = 1.
 //   ψ = (cosh ξ − μ)^(−3/2) Σ_{n≥1} U_n(ξ) C_{n+1}(μ),     C_{n+1}(μ) = (P_{n−1} − P_{n+1})/(2n+1),
-//   U_n = a_n e^{k1 ξ} + b_n e^{−k1 ξ} + c_n e^{k2 ξ} + d_n e^{−k2 ξ},   k1 = n − ½, k2 = n + 3/2,
-//
-// C_{n+1} = C^{−1/2}_{n+1} the Gegenbauer functions. The boundary data on sphere ξ = ±ξ0 are
-// the C_{n+1} coefficients of (cosh ξ − μ)^{3/2} ψ and of ∂_ξ[(cosh ξ − μ)^{3/2} ψ] there,
-// so mode n carries four numbers and four unknowns (a 4×4 system, solved as its even and
-// odd 2×2 halves in ξ with the determinants in a cancellation-free form).
-//
-// Moments (μ = a = 1). The part of ψ growing towards the focus inside sphere 1 (a_n, c_n)
-// is a Stokes flow regular everywhere outside sphere 1; the rest (b_n, d_n) is regular
-// inside it, so it exerts no force and no stresslet there. Expanding sphere 1's part at
-// infinity (ξ, η → 0: R = 2c/√(ξ² + η²), cos θ = ξ/√(ξ² + η²)) gives its Stokeslet
-// ψ = −F R sin²θ/(8π) and its stresslet ψ = −σ sin²θ cos θ/(8π):
-//
+//   U_n = a_n e^{k1 ξ} + b_n e^{−k1 ξ} + c_n e^{k2 ξ} + d_n e^{−k2 ξ},   k1 = n − ½, k2 = n + 3/2.
+// The data on sphere ξ = ±ξ0 are the C_{n+1} coefficients of (cosh ξ − μ)^{3/2} ψ and of its
+// ξ-derivative: a 4×4 system per mode, solved as its even and odd 2×2 halves in ξ with the
+// determinants in a cancellation-free form. The moments, F_α the z force of the fluid on
+// sphere α and σ_α its stresslet S_α = σ_α (ẑẑ − I/3) about z_α = ±cosh ξ0:
 //   F_1 = −(4√2 π / c) Σ (a_n + c_n),          F_2 = −(4√2 π / c) Σ (b_n + d_n),
-//   σ_1 = −8√2 π Σ (k1 a_n + k2 c_n) − z_1 F_1,   σ_2 = +8√2 π Σ (k1 b_n + k2 d_n) − z_2 F_2,
-//
-// F_α the z component of the force of the fluid on sphere α, S_α = σ_α (ẑẑ − I/3) its
-// stresslet about its centre z_α = ±cosh ξ0 (traction part plus the −μ∫(un + nu) term of the
-// paper's (1.3): the far-field coefficient of a body is the sum of both, and it is the same
-// on every surface enclosing the body). The force formula is Stimson & Jeffery's.
+//   σ_1 = −8√2 π Σ (k1 a_n + k2 c_n) − z_1 F_1,   σ_2 = +8√2 π Σ (k1 b_n + k2 d_n) − z_2 F_2.
+// Why these sums (and the stream function's signs): docs/pairdb.md, "The Stimson–Jeffery
+// series in detail".
 #pragma once
 
 #include <vector>

@@ -3,12 +3,9 @@
 //     R·U* = Φ:E∞ + F_sq + F_tor + F_rep,     U* = (U_i − u∞(x_i), Ω_i − Ω∞),
 // with R, Φ:E∞ and F_sq from a hydrodynamic model (hydrodynamics/model.hpp: pairwise,
 // lubrication or stokesian), F_tor the gravity torque and F_rep the repulsion
-// (forcing/), for the forcing of the scene (forcing/forcing.hpp).
-//
-// A term the scene does not need costs nothing: no squirming work when B1 = B2 = 0, no
-// torque when T0 = 0, no Φ:E∞ in still fluid, no repulsion when α1 = 0, and no assembly or
-// solve at all when the right-hand side vanishes (then U* = 0 exactly).
-//
+// (forcing/), for the forcing of the scene (forcing/forcing.hpp). A term the scene does not
+// need costs nothing, and with a vanishing right-hand side U* = 0 exactly, with no assembly
+// or solve (the list: docs/dynamics.md, "The equation solved").
 // The same object serves the stress (stress/particle_stress.hpp): prepare() plans the model
 // unless its last plan was the very same configuration (the engine's last evaluation of a
 // step is at the accepted state), and right_hand_sides() gives the three forcing columns of

@@ -2,17 +2,14 @@
 // integrator (integrators.hpp, RosenbrockW2): a pair at small surface gap ε relaxes along its
 // line of centres at the rate
 //     λ = ∂ṙ/∂r,   ṙ = d·(U_j − U_i),
-// which near contact is set by the pair alone: the lubrication mobility ≈ ε/(3π) of its
-// normal relative motion times the gap dependence of the forces that press it together
-// (the pair database's squirming, X^F ≈ a ln(1/ε), and the repulsion α1α2/expm1(α2ε));
-// docs/dynamics.md derives dε/dt ≈ (2/3π)(α1 − c ε ln 1/ε), relaxing at λ ≈ −120 … −360 on
-// the baseline scene. λ is computed for the isolated pair (the exact two-sphere resistance,
-// the scene's squirming and repulsion, the orientations held) by a central difference in r,
-// and the Jacobian of the positions is J ≈ Σ_pairs (λ/2) w wᵀ, w = (−d at i, +d at j):
-// δr = wᵀδy, and the change λδr of ṙ goes half to each sphere, δẏ = (λ/2) w δr, so J w = λw.
-// Pairs closer than max_gap enter, with λ < 0 (relaxing) in J and the others with scale 0 (their
-// gap kept for the gap guard). Units a = μ = 1, rates in the
-// scene's time unit.
+// computed for the isolated pair (the exact two-sphere resistance, the scene's squirming and
+// repulsion, the orientations held) by a central difference in r. The Jacobian of the
+// positions is J ≈ Σ_pairs (λ/2) w wᵀ, w = (−d at i, +d at j), so J w = λw (with a mobility,
+// the many-body form below). Pairs closer than max_gap enter, with λ < 0 (relaxing) in J and
+// the others with scale 0 (their gap kept for the gap guard). Units a = μ = 1, rates in the
+// scene's time unit. Why the pair alone sets λ near contact (λ ≈ −120 … −360 on the baseline
+// scene): docs/dynamics.md, "Time integration" and "Measured: the step pair-database
+// squirmers need".
 #pragma once
 
 #include <functional>

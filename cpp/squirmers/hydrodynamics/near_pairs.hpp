@@ -5,19 +5,13 @@
 // R_far = (M∞)⁻¹ (stokesian) or the isolated spheres (lubrication), R2B the exact pair
 // (resistance.md, the 22 JO functions) and R2B∞ = inv(M∞ of the isolated pair) (grand_pair.hpp).
 // R_grand maps (U*, Ω*, −E) ↦ (F, L, −S) per particle (11 components, far_field_mobility.hpp).
-//
-// Squirming in the far field (docs/dynamics.md "Hydrodynamic models"): a held squirmer is a
-// rigid sphere whose surface velocity has the mean −U_s and the symmetric first moment −E_s,
-// U_s = (2/3)B1 e, E_s = S_sq/(20π/3) = (3/5)B2 (ee − I/3); with V = (U_s, 0, E_s) per
-// particle, (F_sq, L_sq, S_sq) = R_grand·V. The sign of E_s is fixed by the cross couplings
-// against the pair database (benchmarks/results/stokesian_squirming_far.txt). With a squirming
-// model that uses pairs (the database) the near pairs take its exact pair result:
-//     (F_sq, L_sq, S_sq) = R_far·V + Σ_{r < r_lub} [F_sq,2B − R2B∞·V_pair];
-// with the solitary model the squirmer is that rigid sphere at every distance, F_sq = R_grand·V
-// (swimmers with B2 = 0 are then force-free and swim at (2/3)B1 e in any configuration). The
-// B1 source dipole of a free squirmer, which the rigid-sphere picture lacks, is added to the
-// far pairs by the stokesian model (model.hpp add_far_source_dipoles; measured in the same results
-// file: the far B1 stresslet error at r = 10 falls from 0.59 to 0.018).
+// Squirming: a held squirmer is a rigid sphere whose surface velocity has the mean −U_s and
+// the symmetric first moment −E_s, U_s = (2/3)B1 e, E_s = (3/5)B2 (ee − I/3); with
+// V = (U_s, 0, E_s), (F_sq, L_sq, S_sq) = R_grand·V, and with a squirming model that uses
+// pairs the near pairs take its exact pair result,
+//     (F_sq, L_sq, S_sq) = R_far·V + Σ_{r < r_lub} [F_sq,2B − R2B∞·V_pair].
+// The sign of E_s, the solitary model and the far B1 source dipole: docs/dynamics.md,
+// "Hydrodynamic models", the "Squirming" paragraph.
 #pragma once
 
 #include <vector>

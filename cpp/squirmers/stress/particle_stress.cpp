@@ -60,7 +60,7 @@ ParticleStress evaluate_stress(dynamics::ForceBalance& balance, box::ConstRefX3 
   out.drag_torque = tensors(s_u[2]);
   out.squirm = tensors(s_sq);
 
-  // S'_ab = (1/2) ε_abk T_k (see the header for the sign).
+  // S'_ab = (1/2) ε_abk T_k (the sign: docs/stress.md, "Spec correction: the sign of S'").
   out.torque = RowMatX9::Zero(n, 9);
   for (int k = 0; k < n; ++k) {
     const Vec3 t = b.block<3, 1>(6 * k + 3, 2);

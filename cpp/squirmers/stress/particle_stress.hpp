@@ -1,28 +1,15 @@
 // The particle stress of model.md §7 (paper 2.7–2.9), per particle, and its split into the
 // shearing, squirming and bottom-heaviness contributions the paper plots (figures 15, 27, 28):
-//
 //   H_i = S_i + S'_i + J_i,
 //   S_i  = (R_SE:E∞ − R_SU·U* + S_sq)_i                      stresslet (1.3), by linearity
 //   S'_i = +(1/2) ε·T_i, i.e. S'_ab = (1/2) ε_abk T_k      antisymmetric, gravity torque T_i
 //   Σ_i J_i = −Σ_pairs r_ij F_ij, r_ij = x_i − x_j         elastic (2.9); half to each of i, j
-//
-// U* is split by linearity with one factorisation of R and three right-hand sides:
-//   R·U*_sh = Φ:E∞ + F_rep,  R·U*_sq = F_sq,  R·U*_tor = F_tor,
-// and
-//   shearing         = R_SE:E∞ − R_SU·U*_sh + J,
-//   squirming        = S_sq − R_SU·U*_sq,
-//   bottom-heaviness = S' − R_SU·U*_tor,
-// which add up to H exactly.
-//
-// Sign of S' (a correction of model.md §7 and of the paper's printed 2.8): with T the
-// *external* (gravity) torque on the particle and the stress convention of η_xy =
-// 1 + (3/4π)H_xy c (traction t_a = σ_ab n_b, u∞ = (γ̇y, 0, 0)), the antisymmetric stress is
-// +(1/2)ε·T. Proof by energy: a sphere held non-rotating in shear needs T = 8πμa³(γ̇/2)ẑ and
-// dissipates 8πμa³(γ̇/2)² = 2πμa³γ̇² more than a free one; that extra power is Σ_xy γ̇ per
-// particle, so H_xy rises by 2π, which is Brenner's (3/2)cμγ̇ (paper 4.3). −(1/2)ε·T would
-// lower it by 2π. (The paper's (2.8) holds with T the hydrodynamic torque, T_hyd = −T.)
-//
-// Units a = μ = 1: stresses in μa³γ̇ (μa³B1 in still fluid), per particle.
+// U* is split by linearity, one factorisation of R and three right-hand sides: R·U*_sh =
+// Φ:E∞ + F_rep, R·U*_sq = F_sq, R·U*_tor = F_tor; shearing = R_SE:E∞ − R_SU·U*_sh + J,
+// squirming = S_sq − R_SU·U*_sq, bottom-heaviness = S' − R_SU·U*_tor, adding up to H exactly.
+// The + sign of S' corrects model.md §7 and the paper's printed 2.8 (proof by energy:
+// docs/stress.md, "Spec correction: the sign of S'"). Units a = μ = 1: stresses in μa³γ̇
+// (μa³B1 in still fluid), per particle.
 #pragma once
 
 #include <array>

@@ -91,7 +91,7 @@ RadialScalars radial_scalars(const Jet& jet, double r) {
 }
 
 void add_real_images(RealImages& m, double* t) {
-  // The single-image formulas (ewald_kernels.hpp) with every scalar × monomial replaced by
+  // The single-image formulas (docs/ewald.md, "Method") with every scalar × monomial replaced by
   // its moment: UF = a1 I + a2 dd, ΩL = c1 I + c2 dd, Ω(b_q) = g d × b_q d (quadratic in d),
   // −E(b_p, b_q) = e1 δ + e2 (b_p d)·(b_q d) + e3 w_p w_q, v = b d,
   // U(b_q)_a = f1 (b_q d)_a + f2 d_a w_q; b_q d and the Gram matrix as in ewald_kernels.hpp.
@@ -189,7 +189,7 @@ void scatter_pair_terms(const double* terms, int i, int j, Eigen::MatrixXd& m) {
 }
 
 void reciprocal_terms(const Vec3& k, double g, double* even, double* odd) {
-  // T = g τ P τ^H with τ = [α_F I; i Q], Q = [½[k]×; α_E (b_q k)ᵀ] (ewald_kernels.hpp), so over
+  // T = g τ P τ^H with τ = [α_F I; i Q], Q = [½[k]×; α_E (b_q k)ᵀ] (docs/ewald.md), so over
   // ±k: even 2 Re T = 2g [α_F² P, 0; 0, Q P Qᵀ], odd −2 Im T (the sin k·x coefficient) of
   // the U rows = 2g α_F P Qᵀ; with [k]× P = [k]×, ¼[k]×[k]×ᵀ = ¼(k² I − kkᵀ):
   //   UU = 2g α_F² P,  ΩΩ = (g/2)(k² I − kkᵀ),  Ω(b_q) = g α_E k × (b_q k),

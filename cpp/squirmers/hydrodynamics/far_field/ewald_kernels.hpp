@@ -2,27 +2,13 @@
 // Rotne–Prager far-field mobility (far_field_mobility.hpp layout: rows U, Ω, −E of the
 // target, columns F, L, D of the source) as 60 numbers, its real-space image from 11 scalar
 // functions of r, and its reciprocal-space term from one wave vector. Units a = μ = 1.
-//
-// Form of a block. By isotropy every cross block K(x), x = x_i − x_j = r d, of an operator
-// on a radial function (fts_operator_blocks.hpp) is, with b_q the 5-vector basis of
-// core/tensor.hpp and w_q = d·b_q·d,
-//   UF = a1 I + a2 dd                 UL = ΩF = b [d]×        ΩL = c1 I + c2 dd
-//   U(D = b_q) = f1 b_q d + f2 w_q d  Ω(D = b_q) = g d × (b_q d)
-//   −E_p(D = b_q) = e1 δ_pq + e2 (b_p d)·(b_q d) + e3 w_p w_q,
-//   −E(F) = −U(D)ᵀ, −E(L) = Ω(D)ᵀ (reciprocity, K(−x) = K(x)ᵀ),
-// eleven scalars (a1, a2, b, c1, c2, f1, f2, g, e1, e2, e3) of r. So K = S + A with S
-// symmetric (the UU block and the 8 × 8 block of (Ω, −E) against (L, D): 6 + 36 numbers,
-// even in x) and A antisymmetric (U against L, D: the 3 components of the rotlet vector
-// v = b d and the 15 of U(D): 18 numbers, odd in x). Those 60 numbers ("terms") are what
-// the kernels below accumulate, real space per image, reciprocal space per wave vector.
-//
+// By isotropy a cross block K(x), x = x_i − x_j = r d, is set by eleven scalars of r
+// (a1, a2, b, c1, c2, f1, f2, g, e1, e2, e3; e.g. UF = a1 I + a2 dd), and K = S + A with S
+// symmetric and even in x (42 numbers), A antisymmetric and odd (18): the 60 "terms".
 // Reciprocal space (Hasimoto 1959; Beenakker 1986 J. Chem. Phys. 85, 1581; Brady et al.
-// 1988 J. Fluid Mech. 195, 257): T(k) = g(k) τ(k) P(k) τ(k)^H, P = I − k̂k̂,
-// g = φ(k)/(V k²), φ = (1 + k²/4ξ²) e^{−k²/4ξ²}, with the Faxén/multipole polynomial
-// τ = [(1 − k²/6) I; ½ i[k]×; i(1 − k²/10)(b_q k)ᵀ] (11 × 3; source σ = τ^H), except that
-// UL = ΩF carries no (1 − k²/6), as in the real-space operator (ewald_kernels.cpp). Its even
-// (real) entries multiply cos k·x, its odd (imaginary) ones sin k·x; summed over k and −k:
+// 1988 J. Fluid Mech. 195, 257): T(k) = g τ P τ^H, g = φ(k)/(V k²), summed over ±k as
 //   M(x) = Σ_{k in a half space} [E(k) cos k·x + O(k) sin k·x]   (E: 42 terms, O: 18).
+// The form of a block, φ, τ and the UL = ΩF exception: docs/ewald.md, "Method".
 #pragma once
 
 #include <array>

@@ -3,26 +3,13 @@
 // signs and self blocks) of the periodic Lees–Edwards lattice, summed over every image by
 // Ewald splitting (Beenakker 1986, J. Chem. Phys. 85, 1581; Brady, Phillips, Lester & Bossis
 // 1988, J. Fluid Mech. 195, 257). Units a = μ = 1.
-//
-// Lattice: rows a1 = (L, 0, 0), a2 = (δ, L, 0), a3 = (0, 0, L) (box::Domain: L = side,
-// δ = offset(t)), volume V = L³; reciprocal b1 = (2π/L)(1, −δ/L, 0), b2 = (2π/L)(0, 1, 0),
-// b3 = (2π/L)(0, 0, 1) (a_i·b_j = 2πδ_ij).
-//
-// Splitting (Hasimoto 1959): every block is an operator P(∇) on h = r (fts_operator_blocks.hpp),
-// ĥ = −8π/k⁴, split with φ(k) = (1 + k²/4ξ²) e^{−k²/4ξ²}:
-//   real space:  h_s with D h_s = h_s'/r = erfc(ξr)/r (decays like e^{−ξ²r²}), every image;
-//   reciprocal:  (1/V) Σ_{k ≠ 0} P(ik) ĥ(k) φ(k) e^{ik·x}: the k = 0 term dropped, i.e. zero
-//                mean disturbance velocity and velocity gradient over the cell (the applied
-//                flow is the mean; the total force is balanced by the mean pressure gradient);
-//   self:        the self block of the isolated sphere + the real-space images n ≠ 0 of the
-//                particle itself + the reciprocal sum at x = 0 − the smooth long part at
-//                r = 0 (D h_L = erf(ξr)/r, a power series).
-// The result does not depend on ξ (tested to the stated tolerance).
-//
-// Cutoffs: real space |x + n| < α/ξ, reciprocal |k| < 2αξ, with α from the tolerance
-// (ewald_alpha; the relative error, max |ΔM| / max |M|, is measured in
-// benchmarks/results/ewald.txt: 2e-3 to 6e-3 of the tolerance, so the default 1e-8 gives
-// 2e-11).
+// Lattice rows a1 = (L, 0, 0), a2 = (δ, L, 0), a3 = (0, 0, L) (box::Domain: L = side,
+// δ = offset(t)). Every block, an operator on h = r (fts_operator_blocks.hpp), is split by
+// Hasimoto's φ(k) = (1 + k²/4ξ²) e^{−k²/4ξ²}: real space (erfc-screened, images |x + n| < α/ξ),
+// reciprocal space (|k| < 2αξ, k = 0 dropped) and the self block; α from the tolerance
+// (ewald_alpha). The result does not depend on ξ (tested to the stated tolerance).
+// The splitting, the k = 0 term, the self block and the measured error: docs/dynamics.md,
+// "Ewald summation (periodic box)".
 #pragma once
 
 #include <vector>

@@ -2,17 +2,11 @@
 // a1 … e3 of operator_block_from_jet(screened_jet(ξ, r), x); Hasimoto 1959, Beenakker 1986,
 // with the Faxén and multipole operators) tabulated once per splitting parameter ξ on
 // [r_min, r_max] as piecewise polynomials, so that a real-space image costs one look-up.
-//
-// The scalars behave like r^{-p}, p ≤ 5, at small r (the unbounded multipole kernels) and
-// like e^{−ξ²r²} at large r; r⁵ F(r) is smooth on [0, ∞) (the unbounded part becomes a
-// polynomial, the smooth long-range part erf(ξr)/r is entire in r²), so it is what is
-// tabulated: Chebyshev interpolation of degree kTableDegree on equal intervals, stored as
-// monomials in the local coordinate t ∈ [−1, 1] and evaluated by Estrin's scheme across the
-// eleven scalars at once. The intervals are halved until the error of every F, measured
-// against the jets at points between the nodes, is below the requested absolute error
-// (times (2/r)⁵ below r = 2, where spheres overlap: there the rounding of the jets,
-// amplified by r⁻⁵, sets a floor of ~1e-12).
-// Units a = μ = 1.
+// What is tabulated is r⁵ F(r): Chebyshev interpolation of degree kTableDegree on equal
+// intervals, stored as monomials in the local coordinate t ∈ [−1, 1], evaluated by Estrin's
+// scheme across the eleven scalars at once; the intervals are halved until every F meets the
+// requested absolute error (times (2/r)⁵ below r = 2). Units a = μ = 1.
+// Why r⁵ F, and the error floor below r = 2: docs/ewald.md, "Method", "Real space".
 #pragma once
 
 #include <vector>

@@ -2,30 +2,15 @@
 // Brady & Bossis 1987, J. Fluid Mech. 180, 21, appendix; Kim & Karrila 1991 ch. 7–8), at the
 // Rotne–Prager level: each particle's force F, torque L and force dipole D (the multipole
 // fields of a sphere with their a²/6 and a²/10 corrections) seen by the others through
-// Faxén's laws. Units a = μ = 1.
-//
-// Per particle, 11 generalised forces and velocities (core/tensor.hpp 5-vector basis):
+// Faxén's laws. Units a = μ = 1. Per particle, 11 generalised forces and velocities
+// (core/tensor.hpp 5-vector basis):
 //     (F, L, D = −S) ↦ (U*, Ω*, −E∞),
 // F, L the force and torque the particle exerts on the fluid (= the external force and
 // torque of the force balance), S its stresslet (the bulk-stress stresslet of model.md §7).
-// The inverse maps (U*, Ω*, −E∞) ↦ (F, L, −S): the grand resistance in the JO signs of
-// pair_blocks.hpp, [[R, R_SUᵀ], [R_SU, R_SE]] (grand_pair.hpp).
-//
-// Derivation (source j, target i, x = x_i − x_j, r = |x|, d = x/r; J = I/r + xx/r³):
-//   field of F:  u = (1/8π)(1 + ∇²/6) J·F;  of L: u = (1/8π) L × x/r³;
-//   field of D:  u_i = −(1/8π)(1 + ∇²/10) ∂_k J_il D_lk = (1/8π)(1 + ∇²/10) 3x(x·D·x)/r⁵;
-//   Faxén:       U*_i = F_i/6π + (1 + ∇²/6) u,  Ω*_i = L_i/8π + ½∇×u,
-//                −E∞ = D_i/(20π/3) + (1 + ∇²/10) e(u),   e = sym ∇u,
-// evaluated at x (∇⁴J = 0 truncates every series). The blocks, with F, L, D of the source:
-//   U  = (1/8π){[(1/r + 2/3r³) I + (1/r − 2/r³) dd]F + (L × d)/r²
-//              + 3d(dDd)/r² + (16/5)Dd/r⁴ − 8d(dDd)/r⁴}
-//   Ω  = (1/8π){(F × d)/r² + (3dd − I)L/(2r³) + 3(Dd) × d/r³}
-//   −E = (1/8π){−3dd(d·F)/r² − (8/5)(Fd + dF)/r⁴ + 8dd(d·F)/r⁴ − (3/2)[(L×d)d + d(L×d)]/r³
-//              + [3(dDd' + Dd d) − 15dd(dDd)]/r³ + [(12/5)D − 12(dDd' + Dd d) + 42dd(dDd)]/r⁵}
-//   (traceless symmetric parts; dDd' = d ⊗ (D·d)). Self blocks I/6π, I/8π, I/(20π/3).
-// The matrix is symmetric (M(i,j) = M(j,i)ᵀ: tested) and, for non-overlapping spheres in the
-// unbounded domain, positive definite. The signs and the normalisation are proved by
-// inv(M∞ of an isolated pair) → the exact two-sphere R2B (test_stokesian.cpp).
+// The inverse, (U*, Ω*, −E∞) ↦ (F, L, −S), is the grand resistance [[R, R_SUᵀ], [R_SU, R_SE]]
+// in the JO signs of pair_blocks.hpp (grand_pair.hpp). Self blocks I/6π, I/8π, I/(20π/3).
+// The fields, the closed-form blocks and the proof of the signs: docs/dynamics.md, "The
+// far-field mobility M∞".
 #pragma once
 
 #include "squirmers/core/tensor.hpp"

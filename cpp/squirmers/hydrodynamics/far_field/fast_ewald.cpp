@@ -93,7 +93,7 @@ FastEwald::FastEwald(const FastEwaldPlan& plan, const core::Mat3& lattice_rows)
     for (int o = 0; o < kOddTerms; ++o) odd_(q, o) = odd[o];
   }
   // Self: the isolated sphere + its own images + the reciprocal sum at 0 − the smooth
-  // long-range part at r = 0 (ewald_mobility.hpp).
+  // long-range part at r = 0 (docs/dynamics.md, "Ewald summation (periodic box)").
   RealImages scratch(max_candidates_);
   add_real_space(Vec3::Zero(), Vec3::Zero(), true, scratch, at_origin.data());
   self_ = far_mobility_self() + block_from_terms(at_origin.data()) - plan.long_range_at_origin();

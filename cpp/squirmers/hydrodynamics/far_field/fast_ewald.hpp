@@ -2,20 +2,14 @@
 // (triclinic) lattice, by Hasimoto-split Ewald summation (Hasimoto 1959; Beenakker 1986,
 // J. Chem. Phys. 85, 1581; Brady, Phillips, Lester & Bossis 1988, J. Fluid Mech. 195, 257):
 // the same M∞ as EwaldMobility (ewald_mobility.hpp, kept as the reference; same splitting,
-// k = 0 term and self block), built fast enough to rebuild every time step. Units
-// a = μ = 1; docs/ewald.md has the method, the accuracy and cost tables and the defaults.
-//
-// Two objects:
-//   FastEwaldPlan (ξ, tolerance): the cutoffs and the table of the real-space radial
-//     functions (ewald_real_table.hpp). Built once per run (the lattice volume is fixed in
-//     Lees–Edwards and Kraynik–Reinelt flows, so ξ is too).
-//   FastEwald (plan, lattice): the lattice-dependent part, rebuilt every step: the reduced
-//     basis, the real-space candidate images by sub-cell, the reciprocal vectors with their
-//     60 block terms (ewald_kernels.hpp), the self block.
-// assemble() sums, per pair i < j, the real-space images |x_ij + n| < r_cut with the table
-// and a lean tensor kernel, and the reciprocal sum as two matrix products,
-//   [cos k·x_ij]_(pairs × n_k) · E_(n_k × 42) and [sin k·x_ij]_(pairs × n_k) · O_(n_k × 18),
-// using that every entry of T(k) is purely real (even in k) or purely imaginary (odd).
+// k = 0 term and self block), built fast enough to rebuild every time step. Units a = μ = 1.
+// Two objects: FastEwaldPlan (ξ, tolerance), the cutoffs and the real-space table
+// (ewald_real_table.hpp), built once per run (the lattice volume is fixed in Lees–Edwards and
+// Kraynik–Reinelt flows, so ξ is too); FastEwald (plan, lattice), the lattice-dependent part,
+// rebuilt every step (reduced basis, candidate images by sub-cell, reciprocal vectors with
+// their 60 block terms, ewald_kernels.hpp, self block). assemble() sums the real-space images
+// with the table and the reciprocal sum as two matrix products (cos and sin of k·x_ij).
+// The method, the accuracy and cost tables and the defaults: docs/ewald.md.
 #pragma once
 
 #include <vector>

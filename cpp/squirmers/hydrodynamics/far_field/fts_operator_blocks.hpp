@@ -2,23 +2,12 @@
 // one scalar radial function, so that the same formulas give the unbounded kernel, the
 // Ewald real-space (screened) kernel and, with ∂ → ik, the reciprocal-space kernel
 // (ewald_mobility.hpp). Units a = μ = 1.
-//
 // The Stokeslet is G = (1/8π)(δ∇² − ∂∂) h with h = r (Ĝ = (I − k̂k̂)/k², ĥ = −8π/k⁴); the
-// multipole sources and Faxén targets are polynomials in ∇ (far_field_mobility.hpp):
-//   source F: (1 + ∇²/6) G·F,  L: ½∇×(G·L),  D: −(1 + ∇²/10) ∂_k G_il D_lk,
-//   target U: (1 + ∇²/6) u,    Ω: ½∇×u,      −E: (1 + ∇²/10) sym ∇u,
-// so each block is an operator on H = P(∇²) h with (the rotational rows and columns carry no
-// Faxén factor: ∇×∇²G = 0 and the k-space difference is a polynomial, zero at k = 0)
-//   H_0 = h,  H_A = (1 + ∇²/6)² h,  H_B = (1 + ∇²/6)(1 + ∇²/10) h,  H_C = (1 + ∇²/10) h,
-//   H_E = (1 + ∇²/10)² h,
-// and, with c = 1/8π, ε the Levi-Civita symbol, D a traceless symmetric source dipole:
-//   UF_il = c(δ_il ∇²H_A − ∂_il H_A)           UL_ic = ΩF_ic = (c/2) ε_iac ∂_a ∇²H_0
-//   ΩL_ic = (c/4)(∂_ic − δ_ic ∇²) ∇²H_0        U(D)_i = −c(∂_k∇²H_B D_ik − ∂_ilk H_B D_lk)
-//   Ω(D)_i = −(c/2) ε_iab ∂_ak ∇²H_C D_bk
-//   −E(F)_ij = c[½(F_i ∂_j∇²H_B + F_j ∂_i∇²H_B) − ∂_ijl H_B F_l]
-//   −E(L)_ij = (c/2) sym_ij ε_iac ∂_aj ∇²H_C L_c
-//   −E(D)_ij = −c sym_ij (∂_jk ∇²H_E D_ik − ∂_ijlk H_E D_lk)
-// (with h = r these are term by term the closed forms of far_field_mobility.cpp: tested).
+// multipole sources and Faxén targets are polynomials in ∇, so each block is an operator on
+// one of H_0 = h, H_A = (1 + ∇²/6)² h, H_B = (1 + ∇²/6)(1 + ∇²/10) h, H_C = (1 + ∇²/10) h,
+// H_E = (1 + ∇²/10)² h (with h = r, term by term the closed forms of far_field_mobility.cpp:
+// tested). The sources, the targets and the eight block formulas: docs/dynamics.md, "Ewald
+// summation (periodic box)", "The blocks as operators".
 #pragma once
 
 #include <array>

@@ -1,24 +1,16 @@
 // The periodic FTS far-field mobility M∞ of far_field/fast_ewald.hpp (the same Hasimoto-split
 // Ewald sum, k = 0 term and self block) as an operator v ↦ M∞·v in O(N log N), never formed:
 // the matrix-free far field of fast Stokesian dynamics (Fiore & Swan 2019, J. Fluid Mech. 878,
-// 544, §3; docs/matrix_free.md). Units a = μ = 1; vectors in the 11N layout of
-// far_field_mobility.hpp (particle k at 11k: F, L, D ↦ U, Ω, −E).
+// 544, §3). Units a = μ = 1; vectors in the 11N layout of far_field_mobility.hpp (particle k
+// at 11k: F, L, D ↦ U, Ω, −E).
 //
 //   M∞·v = Σ_i [M_ii − T_k(0)] v_i                    self, minus the grid's own k-sum at 0
 //        + Σ_{pairs r < r_cut} real-space blocks       sparse, 11 × 11 per pair
 //        + wave space                                  spectral Ewald (spectral_ewald.hpp)
-// The self term M_ii − Σ_k T(k) (the isolated sphere, its own real-space images, minus the
-// long-range part at 0) and the real-space blocks are FastEwald's with no wave vectors (a
-// FastEwaldPlan of the same ξ and r_cut, k_cut → 0), evaluated with its table; the wave-space
-// grid covers every |k| < k_cut of fast_ewald_cutoffs.
-//
-// Splitting: ξ = kMatrixFreeXiDensity n^{1/3}, n = N/V the number density: the real-space
-// pairs per particle (∝ n/ξ³) and the grid points per particle (∝ ξ³/n) stay fixed as N
-// grows, so the cost is O(N) plus the FFT's O(N log N). With r_cut ≤ lattice.max_cutoff()
-// every real-space pair is a single minimum image (found by the cell list); in smaller cells
-// every pair is listed with all its images (O(N²), N of a few hundred at most). The tolerance (relative, max|ΔM| / max|M|, as ewald_tol) is split: half to
-// fast_ewald_cutoffs (real space, wave-vector range, table), half to the Gaussian gridding
-// (support and shape from kMatrixFree* below, measured in docs/matrix_free.md).
+// Splitting ξ = kMatrixFreeXiDensity n^{1/3} (n = N/V); the tolerance (relative, as ewald_tol)
+// half to fast_ewald_cutoffs, half to the Gaussian gridding (kMatrixFree* below).
+// Why that ξ, the images in small cells and the measured gridding: docs/matrix_free.md,
+// "Far field: M∞·v in O(N log N)".
 #pragma once
 
 #include <Eigen/SparseCore>

@@ -1,49 +1,16 @@
 // Fast Stokesian dynamics (Fiore & Swan 2019, J. Fluid Mech. 878, 544): the stokesian model's
 // grand resistance (stokesian/stokesian_model.hpp, near_pairs.hpp)
 //     R_grand = (M∞)⁻¹ + Σ_{r < r_lub} (R2B − R2B∞),
-// with M∞ never formed: applied in O(N log N) by EwaldOperator (ewald_operator.hpp: real-space
-// pair blocks within r_cut and spectral Ewald in wave space), and the near pairs' R2B − R2B∞
-// held as sparse blocks. Scene: hydrodynamics "stokesian", solver "matrix-free" (periodic
-// lattice only). The same physics as the dense StokesianModel to the solver and Ewald
-// tolerances (tested). Units a = μ = 1; docs/matrix_free.md.
-//
-// The mixed problem. The force balance R·U* = b with R = ((M∞)⁻¹)_uu + L (L the near pairs'
-// uu blocks, 6N × 6N) is solved without (M∞)⁻¹ through the far-field generalised force
-// λ = (M∞)⁻¹ (U*, 0) (11N: the force, torque and stresslet the far field needs for velocity U*
-// and no strain; P picks the 6 velocity components of each particle, Pᵀ embeds them):
-//     [ M∞/m0   −Pᵀ/m0 ] [ λ  ]   [ 0 ]
-//     [ P        L     ] [ U* ] = [ b ]        (17N unknowns: the saddle-point form of
-// Fiore & Swan 2019, with their strain and squirming terms moved to b through the other
-// interface methods, and the first row scaled by 1/m0, m0 = (M∞)_ii,UF ≈ 1/6π, which puts
-// both residual blocks in force units). Eliminating λ gives back (P (M∞)⁻¹ Pᵀ + L) U* = b.
-// GMRES with the right preconditioner (block lower triangular; Murphy, Golub & Wathen 2000
-// for the exact Schur complement)
-//     K = [ M_near/m0  0 ; P  Ŝ ],   Ŝ = L + P M̃⁻¹ Pᵀ,
-// M̃ the block diagonal of M∞ (the self block M_ii, 11 × 11, one for all particles) and
-// M_near M̃ plus the real-space blocks of the pairs closer than kMatrixFreeNearMobilityRange
-// plus the longest waves of the Stokeslet sum, U D Uᵀ with U the force-channel modes
-// cos(k·x_i) p, sin(k·x_i) p (p ⊥ k) and D = 2 φ(k)(1 − k²/6)²/(V k²), for the wave vectors
-// shorter than kMatrixFreeCollectiveShells × the shortest (the collective modes that make
-// M∞'s eigenvalues grow as (L/a)²), inverted by the Woodbury identity
-// (sparse Cholesky; M̃ where that factorisation fails). Ŝ is the near-field resistance of the
-// pairs closer than kMatrixFreeNearResistanceRange plus each sphere's own far-field
-// resistance, sparse and positive definite, factorised once per
-// update (sparse Cholesky, AMD ordering; FSD precondition with the incomplete Cholesky of the
-// same near-field matrix). With M_near = M̃ = M∞ GMRES would stop after two iterations; the
-// lubrication singularities are all inside Ŝ, so the iteration count is bounded as gaps close
-// (tested at gaps of 1e-6). It grows with N as the long-wave collective modes of M∞ do
-// (eigenvalues ∝ (L/a)², docs/matrix_free.md).
-//
-// The other products with (M∞)⁻¹ (Φ:E, F_sq, R_SE:E, R_SU·U) are solves M∞ λ = v by
-// conjugate gradients (M∞ is symmetric positive definite, docs/dynamics.md) preconditioned by
-// M_near⁻¹; λ for (0, E) and for the squirming V are kept per update (add_strain_force and
-// strain_stresslet share one, the force balance and the stress the other), λ of a solved U*
-// is the saddle point's own. Every solve is warm-started from the previous update's
-// solution. Stopping: relative residual ≤ solver_tol for the force balance; the stress
-// (solve with exact, strain_stresslet, add_squirming with a stresslet, velocity_stresslets)
-// takes min(solver_tol, 1e-10), re-solving a cached λ from where it stopped;
-// core::SimulationError, naming the solve, the iterations and the residual, when a solve
-// does not converge within kMatrixFreeMaxIterations applications of M∞.
+// with M∞ never formed: applied in O(N log N) by EwaldOperator (ewald_operator.hpp), the near
+// pairs' R2B − R2B∞ held as sparse blocks. Scene: hydrodynamics "stokesian", solver
+// "matrix-free" (periodic lattice only); the dense StokesianModel's physics to the solver and
+// Ewald tolerances (tested). Units a = μ = 1.
+// The force balance R·U* = b is solved as a saddle point in (λ, U*), λ = (M∞)⁻¹ (U*, 0)
+// (17N unknowns), by GMRES with a block lower-triangular preconditioner (M_near, Ŝ); the other
+// products with (M∞)⁻¹ by CG on M∞. Stopping: relative residual solver_tol, the stress
+// min(solver_tol, kMatrixFreeExactTol); core::SimulationError past kMatrixFreeMaxIterations.
+// The saddle point, the preconditioner and the measurements: docs/matrix_free.md, "The mixed
+// problem".
 #pragma once
 
 #include <Eigen/SparseCholesky>
@@ -61,16 +28,13 @@ inline constexpr int kMatrixFreeMaxIterations = 1000;
 inline constexpr int kMatrixFreeRestart = 100;   // GMRES restart length
 inline constexpr double kMatrixFreeExactTol = 1e-10;
 // The CG preconditioner of M∞: its self blocks and the real-space blocks of pairs closer than
-// this (centre distance; measured at N = 216, c = 0.1: 47 → 37 iterations to 1e-10 against
-// the self blocks alone, 36 with 4 or 6).
+// this (centre distance; measured: docs/matrix_free.md, "The mixed problem").
 inline constexpr double kMatrixFreeNearMobilityRange = 3.0;
 // Long-wave modes added to M_near (below): every wave vector shorter than this many times the
 // shortest reciprocal lattice vector (the 13 of a cube's first three shells, 52 columns).
 inline constexpr double kMatrixFreeCollectiveShells = 3.0;
-// The pairs of L kept in Ŝ (centre distance; L itself keeps every pair to r_lub). Measured at
-// N = 2048, c = 0.1 (benchmarks/matrix_free.cpp, docs/matrix_free.md): 2.5, 3 and r_lub = 4
-// take the same 215 iterations, but with r_lub the near graph percolates (about 6 neighbours
-// each) and the sparse Cholesky fills in: update 2.7 s against 0.7 s at 2.5.
+// The pairs of L kept in Ŝ (centre distance; L itself keeps every pair to r_lub; measured at
+// N = 2048, c = 0.1: docs/matrix_free.md, "The mixed problem").
 inline constexpr double kMatrixFreeNearResistanceRange = 2.5;
 
 class MatrixFreeModel final : public Model {

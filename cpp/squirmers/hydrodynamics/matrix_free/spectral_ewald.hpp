@@ -3,27 +3,13 @@
 // J. Comput. Phys. 229, 8994; its Stokes form in the positively split Ewald of Fiore,
 // Balboa Usabiaga, Donev & Swan 2017, J. Chem. Phys. 146, 124116, and in fast Stokesian
 // dynamics, Fiore & Swan 2019, J. Fluid Mech. 878, 544, §3). Units a = μ = 1.
-//
-// The reciprocal sum of the Hasimoto splitting,
-//     y_i = Σ_{k ≠ 0} T(k) Σ_j e^{ik·(x_i − x_j)} s_j,  T(k) = g τ P τ^H + (i g k²/12) [k]× in UL, ΩF,
-// g = φ(k)/(V k²), φ = (1 + k²/4ξ²) e^{−k²/4ξ²}, τ = [(1 − k²/6) I; ½ i[k]×; i(1 − k²/10)(b_q k)ᵀ]
-// (ewald_kernels.hpp; the UL = ΩF correction undoes τ's (1 − k²/6) there, as in the
-// real-space operator), s_j = (F, L, D) and y_i = (U, Ω, −E) (11 components), is evaluated on a
-// grid of n0 × n1 × n2 points in the fractional coordinates of the reduced lattice basis (any
-// triclinic cell, the sheared Lees–Edwards cube included: the wave vectors k = m·B of the
-// grid are the lattice's). Writing e^{−k²/4ξ²} = e^{−s²k²/2} e^{−(1 − η)k²/4ξ²} e^{−s²k²/2},
-// s² = η/4ξ²:
-//   1. spread: H(x_g) = Σ_j W(x_g − x_j) s_j, W the normalised Gaussian of standard deviation
-//      s (Cartesian, truncated at |x| = m_s s), periodic; 11 real fields;
-//   2. FFT: Ĥ(m) ≈ (n_pts/V) e^{−s²k²/2} Σ_j e^{−ik·x_j} s_j;
-//   3. per mode, Ŷ = φ e^{s²k²}/k² [τ P τ^H + UL/ΩF correction] Ĥ, as f = P τ^H Ĥ (3 complex)
-//      then τ f (11); k = 0, |k| ≥ k_cut and the Nyquist planes set to zero (beyond k_cut the
-//      deconvolution e^{s²k²} would amplify the aliasing of the sampled Gaussian);
-//   4. inverse FFT, 11 fields;
-//   5. interpolate: y_i = (V/n_pts) Σ_g W(x_g − x_i) Y(x_g).
-// The errors (Gaussian truncation at m_s s, aliasing of the sampled Gaussian, the grid's
-// wave-vector range) are set by the support (grid points per axis) and m_s; matrix_free/
-// ewald_operator.hpp chooses them from the tolerance (measured: docs/matrix_free.md).
+// It evaluates the reciprocal sum of the Hasimoto splitting,
+//     y_i = Σ_{k ≠ 0} T(k) Σ_j e^{ik·(x_i − x_j)} s_j,   s_j = (F, L, D), y_i = (U, Ω, −E),
+// T(k) the wave-space block of ewald_kernels.hpp, on a grid in the fractional coordinates of
+// the reduced lattice basis (any triclinic cell): spread with a Gaussian of standard
+// deviation s truncated at m_s s, FFT, multiply per mode, inverse FFT, interpolate.
+// The steps, the Gaussian's split and the errors: docs/matrix_free.md, "Spectral Ewald, step
+// by step"; ewald_operator.hpp chooses the grid and the Gaussian from the tolerance.
 #pragma once
 
 #include <Eigen/Dense>

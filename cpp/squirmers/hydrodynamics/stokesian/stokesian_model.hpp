@@ -5,16 +5,13 @@
 // (far_field/fast_ewald.hpp: its plan built once, for ξ = kFastEwaldXiSide/V^{1/3} and the
 // tolerance ewald_tol, the lattice part every update). The most accurate model (Appendices
 // A and B, docs/dynamics.md); dense.
-//
-// The mixed problem R·U* = rhs, with R = S⁻¹ + L (S the Schur complement of M∞ on the strain
-// block, far_field_resistance.hpp; L the near pairs' uu blocks of R2B − R2B∞, sparse), is
-// solved as (I + S·L)·U* = S·rhs: one LU with partial pivoting per update (no S⁻¹ formed) and
-// one step of iterative refinement per right-hand side. Φ:E, F_sq, R_SE:E and R_SU·U are
-// products with (M∞)⁻¹ and the near blocks; R_grand itself is never formed.
-//
+// The mixed problem R·U* = rhs, R = S⁻¹ + L (S the Schur complement of M∞ on the strain
+// block, far_field_resistance.hpp; L the near pairs' sparse uu blocks of R2B − R2B∞), is
+// solved as (I + S·L)·U* = S·rhs: one LU per update, no S⁻¹ and no R_grand formed (the
+// method and its cost: docs/dynamics.md, "Hydrodynamic models", "Cost per force-balance solve").
 // Pairs listed: those closer than r_lub in a periodic lattice (the Ewald sum needs no list),
-// every pair in the unbounded fluid (its far field sums them). Built lazily after update():
-// M∞ and its Schur complement on first need, the LU on the first solve.
+// every pair in the unbounded fluid. Built lazily after update(): M∞ and its Schur complement
+// on first need, the LU on the first solve.
 #pragma once
 
 #include <optional>
