@@ -1,5 +1,5 @@
 """How well does the Stokesian-dynamics far field of a squirmer (a rigid sphere with intrinsic
-velocity V = ((2/3)B1 e, 0, E_s); (F, L, S) = R2B∞·V, assembly/stokesian.hpp) reproduce the exact pair result
+velocity V = ((2/3)B1 e, 0, E_s); (F, L, S) = R2B∞·V, hydrodynamics/near_pairs.hpp) reproduce the exact pair result
 (the shipped pair database, squirming.md §3) beyond r_lub? For pairs of held squirmers at
 centre distance r, random orientations (20 pairs), modes B1 and B2 separately: the largest
 error of the force (and torque, stresslet) of the far-field model R2B∞·V relative to the

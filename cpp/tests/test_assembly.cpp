@@ -1,4 +1,4 @@
-// assembly/: repulsion, gravity torque, squirming models, and the structure of the
+// forcing/ and hydrodynamics/pair/: repulsion, gravity torque, squirming models, and the structure of the
 // pairwise-additive R, Φ, R_SU, R_SE for arbitrary pair scalars (symmetry, labelling
 // independence, rotation covariance, dense = sparse, Φ = R_SUᵀ). The physics of the
 // assembled matrices with the real resistance functions is in test_dynamics_physics.cpp.

@@ -1,5 +1,5 @@
 // The Ewald-summed FTS Rotne–Prager mobility of the periodic Lees–Edwards lattice
-// (assembly/ewald_mobility.hpp): the operator kernel against the closed forms, independence
+// (hydrodynamics/far_field/ewald_mobility.hpp): the operator kernel against the closed forms, independence
 // from the splitting parameter, Hasimoto's cubic-lattice mobility, the large-box limit,
 // positive definiteness, lattice and translation invariance, and Stokesian dynamics in the
 // periodic box.

@@ -1,5 +1,5 @@
-// The fast Ewald-summed FTS mobility of a general lattice (assembly/fast_ewald.hpp) against
-// the reference EwaldMobility (assembly/ewald_mobility.hpp, tolerance 1e-12): the lean
+// The fast Ewald-summed FTS mobility of a general lattice (hydrodynamics/far_field/fast_ewald.hpp) against
+// the reference EwaldMobility (far_field/ewald_mobility.hpp, tolerance 1e-12): the lean
 // kernels, agreement to the requested tolerance, Hasimoto's cubic lattice, independence from
 // ξ, lattice and translation invariance, a non-orthogonal (FCC) lattice against the
 // reference's cubic cell with four spheres, rotation covariance on a general triclinic

@@ -153,7 +153,7 @@ TEST(Stress, TwoBodyStressletMatchesPairMatrix) {
 }
 
 // The three contributions add up to the total, their U* parts to the engine's U*, and the
-// stresslet to the one from the engine's dense R_SU, R_SE (assembly/resistance_assembly):
+// stresslet to the one from the engine's dense R_SU, R_SE (hydrodynamics/pair/resistance_assembly):
 // 27 random spheres in the periodic box at c = 0.1 with every term on. Exact algebraic
 // identities evaluated in two orders: 1e-12 relative. (A cutoff of 3a keeps R positive
 // definite: without one the pairwise-additive R of 27 spheres has three negative

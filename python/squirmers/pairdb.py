@@ -39,7 +39,7 @@ NAMES = (
     "XF2_1", "YF2_1", "YL2_1", "XS2_1", "YS2_1", "ZS2_1",
     "XF1_2", "YF1_2", "YL1_2", "XS1_2", "YS1_2",
     "XF2_2", "YF2_2", "YL2_2", "XS2_2", "YS2_2", "ZS2_2",
-)  # [α = 1 | α = 2], 11 each in the order of the engine's assembly::SquirmFn
+)  # [α = 1 | α = 2], 11 each in the order of the engine's forcing::SquirmFn
 _PI = np.pi
 # Limits ε -> 0 of the log coefficients a of X ≈ a ln(1/eps) + c (squirming.md §2; Y^S corrected to
 # (π/5, 4π/5) by the rigid-rotation argument, docs/bem.md finding 3). X^S on the partner:
