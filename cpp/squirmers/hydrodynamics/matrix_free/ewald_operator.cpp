@@ -5,16 +5,15 @@
 #include <cmath>
 
 #include "squirmers/core/errors.hpp"
+#include "squirmers/core/stopwatch.hpp"
 
 namespace squirmers::hydrodynamics {
 
+using core::seconds_since;
 using core::Vec3;
 using Eigen::VectorXd;
 
 namespace {
-double seconds_since(std::chrono::steady_clock::time_point t0) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-}
 // k_cut of the real-space-only plan: no wave vector is that short.
 constexpr double kNoWaveVectors = 1e-300;
 }  // namespace

@@ -6,16 +6,15 @@
 #include <utility>
 
 #include "squirmers/core/errors.hpp"
+#include "squirmers/core/stopwatch.hpp"
 
 namespace squirmers::hydrodynamics {
 
+using core::seconds_since;
 using Eigen::MatrixXd;
 using Eigen::VectorXd;
 
 namespace {
-double seconds_since(std::chrono::steady_clock::time_point t0) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-}
 constexpr int K = kGrand;
 
 // (0, E) in the 11N layout: the strain rows of every particle.

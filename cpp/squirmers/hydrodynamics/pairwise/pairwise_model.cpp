@@ -5,15 +5,14 @@
 #include <utility>
 
 #include "squirmers/core/errors.hpp"
+#include "squirmers/core/stopwatch.hpp"
 #include "squirmers/hydrodynamics/pair/resistance_assembly.hpp"
 
 namespace squirmers::hydrodynamics {
 
-namespace {
-double seconds_since(std::chrono::steady_clock::time_point t0) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-}
+using core::seconds_since;
 
+namespace {
 SolverKind resolve(SolverKind s, double range) {
   if (s != SolverKind::Auto) return s;
   return std::isinf(range) ? SolverKind::Dense : SolverKind::Sparse;

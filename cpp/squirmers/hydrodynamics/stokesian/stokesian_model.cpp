@@ -5,15 +5,15 @@
 
 #include <cmath>
 
+#include "squirmers/core/stopwatch.hpp"
+
 namespace squirmers::hydrodynamics {
 
+using core::seconds_since;
 using Eigen::MatrixXd;
 using Eigen::VectorXd;
 
 namespace {
-double seconds_since(std::chrono::steady_clock::time_point t0) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-}
 constexpr int K = kGrand;
 }  // namespace
 
