@@ -8,7 +8,9 @@ CPU seconds, the smallest gap seen, and <H_xy> over the stress frames every 0.1 
 (particle average) with the standard error of the frame mean from 5 blocks.
 
 Usage: OMP_NUM_THREADS=1 nice python benchmarks/integrator_table.py [--t-end 5]
-           [--seeds 1 2 3 4] [--hydrodynamics stokesian] > benchmarks/results/integrator_table.txt
+           [--seeds 1 2 3 4] [--cases ab4:5e-4 rosw:1e-3] [--hydrodynamics stokesian]
+           > benchmarks/results/integrator_table.txt
+(--cases: a subset of CASES as scheme:knob, each run for every seed; default all of them.)
 """
 
 from __future__ import annotations
@@ -55,7 +57,10 @@ def main() -> None:
     ap.add_argument("--t-end", type=float, default=5.0)
     ap.add_argument("--seeds", type=int, nargs="+", default=[1, 2, 3, 4])
     ap.add_argument("--hydrodynamics", default="stokesian")
+    ap.add_argument("--cases", nargs="+", default=[f"{s}:{k:g}" for s, k in CASES],
+                    metavar="SCHEME:KNOB", help="e.g. ab4:5e-4 rosw:1e-3")
     args = ap.parse_args()
+    cases = [(c.split(":")[0], float(c.split(":")[1])) for c in args.cases]
     db = pairdb.load()
     cpu = subprocess.run(["lscpu"], capture_output=True, text=True).stdout
     cpu = next((ln.split(":", 1)[1].strip() for ln in cpu.splitlines()
@@ -69,7 +74,7 @@ def main() -> None:
     print(f"{'seed':>4} {'scheme':>6} {'dt/tol':>8} {'reached':>8} {'evals':>7} {'rejected':>8} "
           f"{'cpu s':>7} {'min gap':>9} {'<H_xy>':>9} {'+-':>6}  note", flush=True)
     for seed in args.seeds:
-        for scheme, knob in CASES:
+        for scheme, knob in cases:
             kw = (dict(integrator="ab4", dt=knob) if scheme == "ab4"
                   else dict(integrator="rosw", tol=knob, dt=1e-3))
             s = Scene(n=64, c=0.1, Sq=1.0, beta=5.0, J_sh=1e-2, alpha2=1000.0, seed=seed,
