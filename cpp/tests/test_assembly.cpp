@@ -1,7 +1,7 @@
-// forcing/ and hydrodynamics/pair/: repulsion, gravity torque, squirming models, and the structure of the
-// pairwise-additive R, Φ, R_SU, R_SE for arbitrary pair scalars (symmetry, labelling
-// independence, rotation covariance, dense = sparse, Φ = R_SUᵀ). The physics of the
-// assembled matrices with the real resistance functions is in test_dynamics_physics.cpp.
+// forcing/ and hydrodynamics/pair/: repulsion, gravity torque, squirming models, and the
+// structure of the pairwise-additive R, Φ, R_SU, R_SE for arbitrary pair scalars (symmetry,
+// labelling independence, rotation covariance, dense = sparse, Φ = R_SUᵀ). The physics of
+// the assembled matrices with the real resistance functions is in test_dynamics_physics.cpp.
 #include <gtest/gtest.h>
 
 #include <cmath>
