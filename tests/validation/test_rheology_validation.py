@@ -17,7 +17,7 @@ import pathlib
 import pytest
 
 import squirmers
-from squirmers import analysis
+from squirmers import analysis, driver, scene_file, summary
 from squirmers.stress import Rheometer
 
 ROOT = pathlib.Path(__file__).resolve().parents[2]
@@ -45,21 +45,45 @@ def _reject_einstein(paper, tol):
 
 DEFAULT_MODEL_GAP = (
     "the default model (the paper's pairwise far field with every minimum-image pair and the "
-    "pair database) gives, seed 1, H_xy = 14.98 +- 0.06 (inert) and 14.40 +- 0.50 "
-    "(Sq = 1, beta = 5), 2.2 and 1.9 above the paper's 12.8 and 12.5 (docs/stress.md); the "
-    "accurate stokesian model gives 13.75 +- 0.09 and 13.30 +- 0.14 over seeds "
-    "(docs/reproduction.md): not reproduced")
+    "pair database) is about 2 above the paper's 12.8 (inert) and 12.5 (Sq = 1, beta = 5) for "
+    "seed 1; the accurate stokesian model gives 13.75 +- 0.09 and 13.30 +- 0.14 over seeds "
+    "(docs/reproduction.md): not reproduced. The measured values: "
+    "benchmarks/results/validation.txt")
+
+
+def _default_model_run(path, Sq):
+    """examples/baseline.toml at ``Sq`` (the default model, seed 1, t = 0...100, a frame with
+    the stress every 0.1) through the run-file driver, as the README runs it: after a stop (an
+    overlap) the run resumes from its last restart state with half the step, at most twice.
+    Returns <H_xy> over the frames with t >= 20 (8 block averages), its error, the stop
+    messages and whether the run reached t = 100."""
+    spec = scene_file.load(ROOT / "examples/baseline.toml")
+    spec.scene.Sq = Sq
+    driver.prepare(spec, path)
+    dt, stops = None, []
+    while len(stops) <= 2:
+        try:
+            driver.execute(path, dt=dt)
+            break
+        except squirmers.OverlapError as err:
+            stops.append(str(err))
+            dt = (dt or spec.scene.dt) / 2
+    s = summary.summarize(path)
+    return s["H_xy[total]"], s["H_xy[total]_err"], stops, len(stops) <= 2
 
 
 @pytest.mark.xfail(reason=DEFAULT_MODEL_GAP, strict=True, raises=AssertionError)
 @pytest.mark.parametrize("Sq, paper", [(0.0, 12.8), (1.0, 12.5)], ids=["inert", "baseline"])
-def test_paper_h_xy_default_model(Sq, paper):
+def test_paper_h_xy_default_model(Sq, paper, tmp_path):
     # Paper §3 (L176): H_xy averaged over t = 20...100 is 12.8 (inert) and 12.5 (Sq = 1,
-    # beta = 5). The default model: Scene()'s defaults (the baseline, pairwise hydrodynamics,
-    # the pair database, AB4 dt = 5e-4), seed 1, the stress every 0.1 (200 steps).
-    # Agreement: within 3 combined standard errors (the paper's 0.1 and our block error).
-    m, e = _h_xy(squirmers.Scene(Sq=Sq, seed=1), sample_every=200)
-    print(f"default model, Sq = {Sq}: H_xy = {m:.3f} +- {e:.3f} (paper {paper})")
+    # beta = 5). The default model: the baseline scene file's defaults (pairwise
+    # hydrodynamics, the pair database, AB4 dt = 5e-4), seed 1. Agreement: the run reaches
+    # t = 100 and its H_xy is within 3 combined standard errors (the paper's 0.1 and our
+    # block error). ~10-20 CPU minutes each.
+    m, e, stops, completed = _default_model_run(tmp_path / "default.h5", Sq)
+    print(f"default model, Sq = {Sq}: H_xy = {m:.3f} +- {e:.3f} (paper {paper}); "
+          f"reached t = 100: {completed}; stops: {stops or 'none'}")
+    assert completed, f"the run stopped: {stops}"
     tol = 3 * math.hypot(e, PAPER_ERROR)
     _reject_einstein(paper, tol)
     assert abs(m - paper) < tol
