@@ -45,10 +45,11 @@ def _reject_einstein(paper, tol):
 
 DEFAULT_MODEL_GAP = (
     "the default model (the paper's pairwise far field with every minimum-image pair and the "
-    "pair database) is about 2 above the paper's 12.8 (inert) and 12.5 (Sq = 1, beta = 5) for "
-    "seed 1; the accurate stokesian model gives 13.75 +- 0.09 and 13.30 +- 0.14 over seeds "
-    "(docs/reproduction.md): not reproduced. The measured values: "
-    "benchmarks/results/validation.txt")
+    "pair database), seed 1: inert spheres H_xy = 14.91 +- 0.10, 2.1 above the paper's 12.8; "
+    "the baseline (Sq = 1, beta = 5) stops at t = 55.01 with an overlap at dt = 5e-4, 2.5e-4 "
+    "and 1.25e-4 (the pairwise R near-singular; benchmarks/results/overlap_stop_models.txt). "
+    "The accurate stokesian model gives 13.75 +- 0.09 and 13.30 +- 0.14 over seeds "
+    "(docs/reproduction.md): not reproduced (benchmarks/results/validation.txt)")
 
 
 def _default_model_run(path, Sq):
