@@ -87,6 +87,7 @@ def test_a_stopped_run_is_recorded_and_the_campaign_goes_on(scans, tmp_path):
     assert not (res / "bad.json").exists() and (tmp_path / "bad.h5").exists()
     runs = campaign.collect(scans)
     assert campaign.status(runs, res) == {"done": [], "stopped": [], "todo": [r.key for r in runs]}
+    assert campaign.status(runs, str(res)) == campaign.status(runs, res)  # a str path too
 
 
 def test_report_from_the_results_alone(scans, tmp_path):

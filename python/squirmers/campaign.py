@@ -175,8 +175,9 @@ def _json_default(v):
     raise TypeError(type(v).__name__)
 
 
-def status(runs: list[CampaignRun], results_dir: Path) -> dict[str, list[str]]:
+def status(runs: list[CampaignRun], results_dir: str | Path) -> dict[str, list[str]]:
     """Keys by state: done (results file), stopped (stop recorded), to do."""
+    results_dir = Path(results_dir)
     out: dict[str, list[str]] = {"done": [], "stopped": [], "todo": []}
     for r in runs:
         if (results_dir / f"{r.key}.json").exists():
