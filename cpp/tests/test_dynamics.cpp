@@ -34,6 +34,7 @@ Simulation make(const Scene& s) {
 
 Scene one_body(double Sq, const Vec3& x0, const Vec3& e0) {
   Scene s;
+  s.hydrodynamics = hydrodynamics::ModelKind::Pairwise;  // the engine's own resistance (no_interaction): one body, no far field
   s.n = 1;
   s.c = 0.01;
   s.Sq = Sq;
@@ -86,7 +87,14 @@ TEST(Scene, ValidationNamesTheKey) {
   EXPECT_EQ(bad([](Scene& s) { s.initial = InitialKind::Lattice; s.n = 8; s.c = 0.53; }),
             "c must be < pi/6 = 0.5235987756 (simple cubic close packing) for a lattice start, "
             "got 0.53");
-  EXPECT_EQ(bad([](Scene& s) { s.initial = InitialKind::Lattice; s.n = 8; s.c = 0.52; }), "");
+  // (pairwise: the default stokesian model's r_lub = 4 exceeds this box's L/2 = 2.0)
+  EXPECT_EQ(bad([](Scene& s) {
+              s.initial = InitialKind::Lattice;
+              s.n = 8;
+              s.c = 0.52;
+              s.hydrodynamics = hydrodynamics::ModelKind::Pairwise;
+            }),
+            "");
   EXPECT_EQ(bad([](Scene& s) {
               s.n = 2;
               s.initial = InitialKind::Explicit;
@@ -435,6 +443,7 @@ namespace {
 // gap 2 closing at 2·(2/3) = 4/3, contact at t = 1.5.
 Scene head_on() {
   Scene s;
+  s.hydrodynamics = hydrodynamics::ModelKind::Pairwise;  // the resistance passed in alone (no_interaction: none), no far field
   s.n = 2;
   s.Sq = INFINITY;
   s.J_sq = 0.0;  // no repulsion

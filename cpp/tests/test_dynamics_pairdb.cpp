@@ -26,6 +26,7 @@ namespace {
 // the force balance is F_sq alone.
 Scene pair_scene(const Vec3& x2) {
   Scene s;
+  s.hydrodynamics = hydrodynamics::ModelKind::Pairwise;  // F_sq is the table's pair moments
   s.n = 2;
   s.domain = dynamics::DomainKind::Unbounded;
   s.Sq = INFINITY;

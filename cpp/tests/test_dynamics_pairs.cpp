@@ -33,6 +33,7 @@ hydrodynamics::ResistanceScalars smooth_functions(double s) {
 Scene explicit_scene(const RowMatX3& x, const RowMatX3& e, double Sq, DomainKind domain,
                      double c = 0.01) {
   Scene s;
+  s.hydrodynamics = hydrodynamics::ModelKind::Pairwise;  // the resistance functions passed in
   s.n = static_cast<int>(x.rows());
   s.c = c;
   s.Sq = Sq;
@@ -92,6 +93,7 @@ TEST(Pairs, RelativeVelocityIsBatchelorGreen) {
 namespace {
 Scene dense_random_scene(int n, double c, std::uint64_t seed) {
   Scene s;
+  s.hydrodynamics = hydrodynamics::ModelKind::Pairwise;  // the paper's R, dense against sparse
   s.n = n;
   s.c = c;
   s.Sq = 1.0;

@@ -80,6 +80,7 @@ TEST(Physics, EveryPairResistanceIsIndefiniteAndSolvedByLU) {
   Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(R, Eigen::EigenvaluesOnly);
   EXPECT_LT(eig.eigenvalues().minCoeff(), 0.0);
   Scene s;
+  s.hydrodynamics = hydrodynamics::ModelKind::Pairwise;  // the paper's every-pair R
   s.c = 0.3;
   s.Sq = 1.0;
   s.beta = 5.0;
@@ -195,6 +196,7 @@ TEST(Physics, TwoInertSpheresInShearFollowBatchelorGreen) {
   const Vec3 ref = reference_trajectory(r0, T, 24 * 16 * 50);
   auto engine = [&](double dt) {
     Scene s;
+    s.hydrodynamics = hydrodynamics::ModelKind::Pairwise;  // exact for two spheres
     s.n = 2;
     s.Sq = 0.0;
     s.J_sh = 0.0;  // no repulsion

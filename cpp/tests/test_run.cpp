@@ -15,6 +15,9 @@ dynamics::Scene tiny(dynamics::IntegratorKind integrator,
                      dynamics::SquirmingKind squirming = dynamics::SquirmingKind::Solitary) {
   dynamics::Scene s;
   s.squirming = squirming;
+  // The run machinery on the paper's pairwise model: dt = 0.01 runs this scene without an
+  // overlap (stokesian steps into one at t = 0.09).
+  s.hydrodynamics = hydrodynamics::ModelKind::Pairwise;
   s.n = 8;
   s.c = 0.1;
   s.Sq = 1.0;

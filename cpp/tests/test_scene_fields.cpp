@@ -185,6 +185,9 @@ class MemoryStore : public run::RunStore {
 
 Scene small_run_scene() {
   Scene s;
+  // The run machinery on the paper's pairwise model: dt = 0.01 runs this scene without an
+  // overlap (stokesian steps into one at t = 0.09).
+  s.hydrodynamics = hydrodynamics::ModelKind::Pairwise;
   s.n = 8;
   s.squirming = dynamics::SquirmingKind::Solitary;
   s.seed = 3;

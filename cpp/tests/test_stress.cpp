@@ -246,6 +246,7 @@ TEST(Stress, RelabellingAndSparseDense) {
 // sample is the evaluator's stress of the initial state; arguments are checked.
 TEST(Stress, RheometerSampling) {
   dynamics::Scene sc;
+  sc.hydrodynamics = hydrodynamics::ModelKind::Pairwise;  // with a cutoff
   sc.n = 8;
   sc.c = 0.05;
   sc.Sq = 0.0;

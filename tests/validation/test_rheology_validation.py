@@ -1,5 +1,5 @@
 """Paper validations of the stress (validation.md): the §3 shear numbers, each a full
-t = 0...100 run (~15-20 CPU minutes each). Run with ``pytest -m validation tests/validation``;
+t = 0...100 run (15-60 CPU minutes each). Run with ``pytest -m validation tests/validation``;
 the committed results are in benchmarks/results/.
 
 The static appendices are validated in the default suite (tests/test_appendices.py) with the
@@ -43,13 +43,11 @@ def _reject_einstein(paper, tol):
         raise RuntimeError(f"tolerance {tol:.3g} admits Einstein's H_xy = {EINSTEIN_HXY:.3f}")
 
 
-DEFAULT_MODEL_GAP = (
-    "the default model (the paper's pairwise far field with every minimum-image pair and the "
-    "pair database), seed 1: inert spheres H_xy = 14.91 +- 0.10, 2.1 above the paper's 12.8; "
-    "the baseline (Sq = 1, beta = 5) stops at t = 55.01 with an overlap at dt = 5e-4, 2.5e-4 "
-    "and 1.25e-4 (the pairwise R near-singular; benchmarks/results/overlap_stop_models.txt). "
-    "The accurate stokesian model gives 13.75 +- 0.09 and 13.30 +- 0.14 over seeds "
-    "(docs/reproduction.md): not reproduced (benchmarks/results/validation.txt)")
+INERT_GAP = (
+    "the default model (stokesian: the Ewald-summed far field, exact near pairs), inert "
+    "spheres, seed 1: H_xy = 13.84 +- 0.05 (campaign run 0abdda896498eeb8, the same scene; "
+    "13.66-13.84 over seeds 1-3), 1.0 above the paper's 12.8: not reproduced. The paper's "
+    "pairwise method gives 14.91 +- 0.10 (benchmarks/results/validation.txt)")
 
 
 def _default_model_run(path, Sq):
@@ -73,14 +71,19 @@ def _default_model_run(path, Sq):
     return s["H_xy[total]"], s["H_xy[total]_err"], stops, len(stops) <= 2
 
 
-@pytest.mark.xfail(reason=DEFAULT_MODEL_GAP, strict=True, raises=AssertionError)
-@pytest.mark.parametrize("Sq, paper", [(0.0, 12.8), (1.0, 12.5)], ids=["inert", "baseline"])
+@pytest.mark.parametrize("Sq, paper", [
+    pytest.param(0.0, 12.8, id="inert",
+                 marks=pytest.mark.xfail(reason=INERT_GAP, strict=True, raises=AssertionError)),
+    pytest.param(1.0, 12.5, id="baseline"),
+])
 def test_paper_h_xy_default_model(Sq, paper, tmp_path):
     # Paper §3 (L176): H_xy averaged over t = 20...100 is 12.8 (inert) and 12.5 (Sq = 1,
-    # beta = 5). The default model: the baseline scene file's defaults (pairwise
+    # beta = 5). The default model: the baseline scene file's defaults (stokesian
     # hydrodynamics, the pair database, AB4 dt = 5e-4), seed 1. Agreement: the run reaches
     # t = 100 and its H_xy is within 3 combined standard errors (the paper's 0.1 and our
-    # block error). ~10-20 CPU minutes each.
+    # block error). The same scene as campaign runs 0abdda896498eeb8 (inert: 13.84 +- 0.05,
+    # 2726 CPU s) and 883b9761a1fd72db (baseline: 13.04 +- 0.38, 3608 CPU s): 45-60 CPU
+    # minutes each. Einstein (10.47) is rejected at either tolerance.
     m, e, stops, completed = _default_model_run(tmp_path / "default.h5", Sq)
     print(f"default model, Sq = {Sq}: H_xy = {m:.3f} +- {e:.3f} (paper {paper}); "
           f"reached t = 100: {completed}; stops: {stops or 'none'}")

@@ -82,10 +82,11 @@ struct Scene {
   double cutoff = box::kNoCutoff;
   hydrodynamics::SolverKind solver = hydrodynamics::SolverKind::Auto;
   double solver_tol = 1e-10;  // relative residual of the iterative solver
-  // Hydrodynamic model (hydrodynamics/model.hpp): pairwise (the paper's), stokesian (its
-  // far field Ewald-summed in the periodic box) or lubrication; r_lub their near-pair range
-  // (> 2, ≤ L/2).
-  hydrodynamics::ModelKind hydrodynamics = hydrodynamics::ModelKind::Pairwise;
+  // Hydrodynamic model (hydrodynamics/model.hpp): stokesian (the default: far field
+  // Ewald-summed in the periodic box, positive definite, the one model that meets the exact
+  // references; docs/dynamics.md "The default model"), pairwise (the paper's method) or
+  // lubrication; r_lub their near-pair range (> 2, ≤ L/2).
+  hydrodynamics::ModelKind hydrodynamics = hydrodynamics::ModelKind::Stokesian;
   double r_lub = hydrodynamics::kDefaultLubricationCutoff;
   double ewald_tol = hydrodynamics::kFastEwaldTolerance;  // stokesian, periodic: accuracy of the Ewald M∞
 

@@ -126,8 +126,8 @@ std::vector<SceneField> make_fields() {
                      "solver_tol) or matrix-free (stokesian, periodic; docs/matrix_free.md)"));
   f.push_back(number("solver_tol", &Scene::solver_tol, "relative residual of the iterative solvers, in [1e-16, 1e-2]"));
   f.push_back(choice(&Scene::hydrodynamics,
-                     "pairwise (the paper's), stokesian (Ewald-summed far field plus near pairs) or "
-                     "lubrication (isolated spheres plus near pairs)"));
+                     "stokesian (default: Ewald-summed far field plus near pairs), pairwise (the "
+                     "paper's method; indefinite R) or lubrication (isolated spheres plus near pairs)"));
   f.push_back(number("r_lub", &Scene::r_lub, "near-pair range of stokesian and lubrication, in (2, L/2]"));
   f.push_back(number("ewald_tol", &Scene::ewald_tol, "accuracy of the Ewald-summed far field (stokesian, periodic), in [1e-11, 1e-2]"));
   return f;

@@ -32,7 +32,9 @@ void ModelSpec::validate(double max_cutoff) const {
     throw std::invalid_argument(core::concat("cutoff applies to hydrodynamics 'pairwise' only (",
                                              core::name(kind), " uses r_lub); got cutoff = ", cutoff));
   if (r_lub > max_cutoff)
-    throw std::invalid_argument(core::concat("r_lub must lie in (2, L/2 = ", max_cutoff, "], got ", r_lub));
+    throw std::invalid_argument(core::concat("r_lub must lie in (2, L/2 = ", max_cutoff, "], got ", r_lub,
+                                             " (a small box: set r_lub <= L/2, or hydrodynamics = "
+                                             "'pairwise')"));
   if (kind == ModelKind::Stokesian && solver == SolverKind::MatrixFree && std::isinf(max_cutoff))
     throw std::invalid_argument("solver 'matrix-free' needs a periodic domain (the unbounded fluid: 'dense')");
   if (kind == ModelKind::Stokesian && solver != SolverKind::Auto && solver != SolverKind::Dense &&
