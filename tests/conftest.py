@@ -14,7 +14,9 @@ import pytest
 # steps dt = 1e-3, a frame every 0.02. The pair database's near-contact squirming is stiff:
 # dt = 0.01 steps into an overlap within t = 0.1-1.9 for each of the seeds 0-29, dt = 1e-3
 # runs t = 0-3 for each of the seeds 0-7 (docs/dynamics.md, "pair-database squirmers").
-TINY_SCENE = {"n": 8, "seed": 3, "dt": 0.001}
+# The default stokesian model needs r_lub <= L/2 = 3.47 here: r_lub = 3 (docs/dynamics.md
+# "r_lub": 0.4 % below the longest r_lub on the static viscosity); it runs seed 3 to t = 1.
+TINY_SCENE = {"n": 8, "seed": 3, "dt": 0.001, "r_lub": 3.0}
 TINY_RUN = {"frame_interval": 0.02, "restart_every": 1,
             "record": ["position", "orientation", "image", "stress"]}
 

@@ -132,7 +132,7 @@ def test_whole_number_keys_of_a_python_scene_take_no_fractions(key):
     # int() would truncate 8.5 to 8 silently.
     with pytest.raises(ValueError, match=rf"^{key} must be a whole number, got 8.5$"):
         Scene(**{key: 8.5}).validate()
-    Scene(**{key: 8.0}).validate()
+    Scene(**{key: 8.0}, r_lub=3.0).validate()  # r_lub <= L/2 = 3.47 of 8 spheres
 
 
 def test_a_lattice_start_above_simple_cubic_packing():
@@ -143,7 +143,8 @@ def test_a_lattice_start_above_simple_cubic_packing():
                                          r"close packing\) for a lattice start, got 0\.53$"):
         scene_file.loads(tiny_text(c=0.53, **lattice))
     # Negative control: just below it the lattice is built, its nearest spheres apart.
-    sim = Simulation(Scene(c=0.52, **lattice))
+    # (pairwise: this box's L/2 = 2.005 admits no r_lub of the default stokesian model)
+    sim = Simulation(Scene(c=0.52, hydrodynamics="pairwise", **lattice))
     x = sim.state.positions
     d = np.linalg.norm(x[:, None] - x[None], axis=2)[np.triu_indices(8, 1)]
     assert 2.0 < d.min() < 2.01

@@ -77,7 +77,8 @@ def test_a_stopped_run_is_recorded_and_the_campaign_goes_on(scans, tmp_path):
     # settings finishes (test_interrupted_campaign_...).
     bad = campaign.collect(scans)[2]
     text = (bad.text.replace("dt = 0.00025\n", "dt = 0.02\n").replace("J_sh = 0.01", "J_sh = 1e-12")
-            .replace("c = 0.1\n", "c = 0.3\n").replace("initial_min_gap = 0.01", "initial_min_gap = 0.0001"))
+            .replace("c = 0.1\n", "c = 0.3\n").replace("initial_min_gap = 0.01", "initial_min_gap = 0.0001")
+            .replace("r_lub = 3.0", "r_lub = 2.4"))  # L/2 = 2.41 at c = 0.3
     assert text.count("dt = 0.02") == 1 and "c = 0.3" in text and "J_sh = 1e-12" in text
     res = tmp_path / "results"
     res.mkdir()

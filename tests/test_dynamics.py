@@ -13,7 +13,10 @@ from squirmers.scene import FIELDS
 
 
 def one_body(Sq, x0, e0, **kw):
-    return Scene(n=1, c=0.01, Sq=Sq, initial="explicit", positions=[x0], orientations=[e0], **kw)
+    # One sphere alone: the pairwise model has no pair, so the motion is the isolated
+    # sphere's exactly (stokesian would add the periodic lattice of its images).
+    return Scene(n=1, c=0.01, Sq=Sq, initial="explicit", positions=[x0], orientations=[e0],
+                 hydrodynamics="pairwise", **kw)
 
 
 def test_scene_validation_names_the_key():
@@ -46,7 +49,7 @@ def test_a_default_scene_is_the_papers_baseline_and_the_empty_scene_file():
 
 
 def test_an_engine_keeps_its_own_copy_of_the_scene():
-    scene = Scene(n=8, Sq=0.0)
+    scene = Scene(n=8, Sq=0.0, r_lub=3.0)  # r_lub <= L/2 = 3.47
     sim = Simulation(scene)
     scene.n = 27
     sim.scene.c = 0.3

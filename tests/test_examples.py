@@ -22,7 +22,8 @@ def test_example_scene_runs(path, tmp_path):
     spec = scene_file.load(path)
     # The same physics on 8 squirmers for two frames.
     small = scene_file.RunSpec(
-        Scene(**{**spec.scene.__dict__, "n": 8, "dt": 0.001}),
+        # (r_lub = 3 <= L/2 = 3.47 of 8 spheres for the default stokesian model)
+        Scene(**{**spec.scene.__dict__, "n": 8, "dt": 0.001, "r_lub": 3.0}),
         scene_file.RunSettings(t_end=0.04, average_from=0.0, frame_interval=0.02,
                                record=spec.run.record))
     assert driver.run(small, tmp_path / "run.h5") == 3

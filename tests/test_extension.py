@@ -139,7 +139,7 @@ def test_flow_key_in_scene_files_and_run_files(tmp_path):
     spec = scene_file.loads(text)
     assert spec.scene.flow == "planar-extension"
     assert scene_file.loads(scene_file.dumps(spec)).scene == spec.scene
-    assert "flow" not in scene_file.dumps(scene_file.loads("[scene]\nn = 8\n"))
+    assert "flow" not in scene_file.dumps(scene_file.loads("[scene]\nn = 8\nr_lub = 3.0\n"))
     path = tmp_path / "ext.h5"
     runfile.create(path, spec)
     with runfile.RunFile(path) as f:

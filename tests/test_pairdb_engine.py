@@ -19,9 +19,11 @@ E = E / np.linalg.norm(E, axis=1, keepdims=True)
 
 def pair_scene(x=X, **kw):
     # Still fluid, unbounded, no gravity, no repulsion: the force balance's right-hand side
-    # is F_sq alone.
+    # is F_sq alone, and with the pairwise model it is the database's pair moments at every
+    # distance (stokesian takes the far field's beyond r_lub).
     return squirmers.Scene(n=2, domain="unbounded", Sq=math.inf, beta=5.0, J_sq=0.0,
-                           initial="explicit", positions=x, orientations=E, **kw)
+                           initial="explicit", positions=x, orientations=E,
+                           hydrodynamics="pairwise", **kw)
 
 
 @pytest.mark.parametrize("gap", [0.005, 0.03, 0.4, 2.3, 11.0])  # below, in, beyond the grid
@@ -70,7 +72,7 @@ def test_solitary_choice_and_given_databases():
         squirmers.Simulation(sc, "/nonexistent.h5")
     # A scene that needs no table never opens one.
     squirmers.Simulation(pair_scene(squirming="solitary"), "/nonexistent.h5")
-    squirmers.Simulation(squirmers.Scene(n=2, Sq=0.0), "/nonexistent.h5")
+    squirmers.Simulation(squirmers.Scene(n=2, Sq=0.0, hydrodynamics="pairwise"), "/nonexistent.h5")
     with pytest.raises(ValueError, match="squirming must be one of pairdb, solitary"):
         squirmers.Simulation(pair_scene(squirming="pairs"))
 

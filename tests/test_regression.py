@@ -1,5 +1,8 @@
 """Stored regression of the front door's scene (examples/quick.toml: the paper's baseline,
-N = 64, Sq = 1, beta = 5, the shipped pair database, AB4 dt = 5e-4, t = 0-2, <H> over 1-2):
+N = 64, Sq = 1, beta = 5, the shipped pair database, AB4 dt = 5e-4, t = 0-2, <H> over 1-2)
+with the paper's pairwise hydrodynamics (the default until 2026-12-22, now stokesian: the
+tolerance below was derived from this run's measured sensitivity, which the stokesian run's
+would have to be measured for afresh):
 the seven stress pieces' sum <H> (3 x 3) against tests/data/quick_regression.json, with the
 solitary-squirming run of the same start stored beside it as the model that must miss.
 
@@ -28,6 +31,7 @@ TOL = 1e-7
 def mean_stress(tmp_dir: Path, squirming: str = "pairdb") -> np.ndarray:
     spec = scene_file.load(ROOT / "examples/quick.toml")
     spec.scene.squirming = squirming
+    spec.scene.hydrodynamics = "pairwise"
     path = tmp_dir / f"quick_{squirming}.h5"
     driver.run(spec, path, overwrite=True)
     with runfile.RunFile(path) as f:

@@ -113,7 +113,7 @@ def test_interrupted_and_resumed_python_run_is_bit_for_bit(tmp_path):
 # much over t <= 0.1) is checked in the test: the run against the same solver 1e3 times
 # tighter stays within W tol U t_end.
 AB4_WEIGHT = 160 / 24
-ITERATIVE = {"iterative": dict(solver="iterative", cutoff=3.0),
+ITERATIVE = {"iterative": dict(hydrodynamics="pairwise", solver="iterative", cutoff=3.0),
              "matrix-free": dict(hydrodynamics="stokesian", solver="matrix-free", r_lub=3.0)}
 
 
@@ -424,12 +424,14 @@ def test_resume_reads_the_database_from_the_run_file_only(tmp_path, monkeypatch)
     monkeypatch.setattr(pairdb, "SHIPPED", tmp_path / "no_shipped.h5")  # ... nor the shipped one
     assert driver.execute(cut) == 11
     assert_same_trajectory(ref, cut)
-    # The solitary model gives another trajectory (the database matters).
+    # The solitary model gives another trajectory (the database matters); compared at
+    # t = 0.08, before its squirmers 3 and 5 swim into contact (t = 0.0885: with the
+    # solitary model the squirming motion meets no lubrication resistance).
     sol = tmp_path / "sol.h5"
-    driver.run(tiny(squirming="solitary"), sol)
+    driver.run(tiny(squirming="solitary", t_end=0.08, average_from=0.0), sol)
     with h5py.File(ref, "r") as a, h5py.File(sol, "r") as b:
-        assert not np.array_equal(a["particles/all/position/value"][-1],
-                                  b["particles/all/position/value"][-1])
+        assert not np.array_equal(a["particles/all/position/value"][4],
+                                  b["particles/all/position/value"][4])
 
 
 def _tampered(tmp_path, name, how):

@@ -38,7 +38,7 @@ def test_constant_J_sh_and_constant_J_sq_conventions(scan_file):
 
 def test_base_scene_database_goes_to_every_run(scan_file, tmp_path):
     base = tmp_path / "with_db.toml"
-    base.write_text('database = "dbs/other.h5"\n[scene]\nn = 8\n')
+    base.write_text('database = "dbs/other.h5"\n[scene]\nn = 8\nr_lub = 3.0\n')
     p = tmp_path / "db_scan.toml"
     p.write_text('base = "with_db.toml"\n[grid]\nSq = [1.0, 2.0]\n')
     specs = scan.load(p).specs()

@@ -29,8 +29,8 @@ def test_scene_keys_validate_and_name_themselves():
     squirmers.Scene(hydrodynamics="stokesian").validate()  # periodic: Ewald-summed far field
     with pytest.raises(ValueError, match="'stokesian' needs solver 'auto' or 'dense', got 'sparse'"):
         squirmers.Scene(domain="unbounded", hydrodynamics="stokesian", solver="sparse").validate()
-    # The default stays the paper's model.
-    assert squirmers.Scene().hydrodynamics == "pairwise"
+    # The default is the accurate model (docs/dynamics.md "The default model").
+    assert squirmers.Scene().hydrodynamics == "stokesian"
 
 
 def test_scene_file_and_run_file_carry_the_model(tmp_path):

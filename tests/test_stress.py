@@ -65,7 +65,10 @@ def test_aligned_squirmers_order_c_viscosity():
     for c in (1e-4, 1e-3):
         # The solitary squirming model: the O(c) limit above is its H (pair squirming
         # corrections enter at the next order, test_pairdb_engine.py checks them).
-        sc = squirmers.Scene(n=8, c=c, Sq=1.0, beta=5.0, initial="lattice", squirming="solitary")
+        # The pairwise model, whose interactions the 0.31c was measured with (stokesian adds
+        # the periodic lattice's far field).
+        sc = squirmers.Scene(n=8, c=c, Sq=1.0, beta=5.0, initial="lattice", squirming="solitary",
+                             hydrodynamics="pairwise")
         r = static_rheology(sc, lattice_positions(sc), np.tile(e, (8, 1)))
         dev[c] = (r.rheology.H_xy - h_sol) / h_sol
         assert abs(dev[c]) < 0.5 * c
@@ -93,7 +96,7 @@ def test_dipolar_sphere_relaxes_to_brenner_stress():
 
 def scene_all_terms(**kw):
     base = dict(n=8, c=0.05, Sq=1.0, beta=5.0, G_bh=10.0, gravity=(0.0, -1.0, 0.0), J_sh=1e-2,
-                alpha2=1000.0, seed=3, dt=1e-3, cutoff=3.0)
+                alpha2=1000.0, seed=3, dt=1e-3, cutoff=3.0, hydrodynamics="pairwise")
     base.update(kw)
     return squirmers.Scene(**base)
 
@@ -145,7 +148,7 @@ def test_indefinite_R_needs_lu():
     # 64 spheres with every pair: R has three negative eigenvalues (the collective
     # translations; benchmarks/results/r_collective_modes.txt): Cholesky refuses, LU solves,
     # and 'auto' (the engine's fallback) gives the LU result.
-    sc = squirmers.Scene(n=64, c=0.05, Sq=0.0, initial="lattice")
+    sc = squirmers.Scene(n=64, c=0.05, Sq=0.0, initial="lattice", hydrodynamics="pairwise")
     with pytest.raises(RuntimeError, match="not positive definite"):
         static_rheology(sc, factorisation="cholesky")
     lu = static_rheology(sc, factorisation="lu").rheology.eta_xy
