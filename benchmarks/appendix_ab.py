@@ -62,7 +62,8 @@ def scene(c: float, cutoff: float, initial: str, seed: int = 0,
         return squirmers.Scene(n=64, c=c, Sq=0.0, initial=initial, initial_min_gap=0.0,
                                seed=seed, hydrodynamics=hydrodynamics, r_lub=cutoff)
     return squirmers.Scene(n=64, c=c, Sq=0.0, initial=initial, initial_min_gap=0.0,
-                           seed=seed, cutoff=cutoff if cutoff < 0.5 * side else math.inf)
+                           seed=seed, cutoff=cutoff if cutoff < 0.5 * side else math.inf,
+                           hydrodynamics="pairwise")
 
 
 def eta_of(sc: squirmers.Scene, factorisation: str):

@@ -25,7 +25,7 @@ from squirmers import Scene, Simulation, SimulationError
 
 def evaluate(**kw):
     s = Scene(n=512, c=0.1, Sq=1.0, beta=5.0, J_sh=1e-2, alpha2=1000.0, seed=1,
-              initial_min_gap=1e-3, **kw)
+              initial_min_gap=1e-3, hydrodynamics="pairwise", **kw)  # the cutoff is pairwise's
     sim = Simulation(s)
     sim.velocities()  # warm-up
     t0 = time.perf_counter()

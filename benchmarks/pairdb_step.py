@@ -27,8 +27,9 @@ from squirmers.stress import Rheometer
 
 
 def scene(seed: int, **kw) -> Scene:
+    # The paper's pairwise model, as in the committed results (the default until 2026-12-22).
     base = dict(n=64, c=0.1, Sq=1.0, beta=5.0, J_sh=1e-2, alpha2=1000.0, seed=seed,
-                squirming="pairdb")
+                squirming="pairdb", hydrodynamics="pairwise")
     base.update(kw)
     return Scene(**base)
 

@@ -15,7 +15,7 @@ from squirmers import _core, pairdb, runfile, scene_file
 
 
 def main():
-    spec = scene_file.loads("[scene]\nseed = 1\n[run]\nt_end = 100.0\n")
+    spec = scene_file.loads('[scene]\nseed = 1\nhydrodynamics = "pairwise"\n[run]\nt_end = 100.0\n')
     table = pairdb.table_for(spec.scene)
     runner = _core.run.Runner(spec.scene.to_core(), spec.run.to_core(), table)
     t0 = time.perf_counter()

@@ -28,7 +28,7 @@ def scene(**kw) -> Scene:
     # The solitary squirming model: the committed table predates the pair database; the
     # pair-database step is benchmarks/pairdb_step.py.
     base = dict(n=64, c=0.1, Sq=1.0, beta=5.0, J_sh=1e-2, alpha2=1000.0, seed=1,
-                initial_min_gap=1e-3, squirming="solitary")
+                initial_min_gap=1e-3, squirming="solitary", hydrodynamics="pairwise")
     base.update(kw)
     return Scene(**base)
 

@@ -12,11 +12,16 @@ dense matrix-multiply rate measured here (numpy, one BLAS thread) that is the fa
 dense solve can be. The sparse and iterative solves have no such simple floor; their
 nonzeros are listed instead.
 
+The stokesian rows' floor is that of its FTS system instead: a dense Cholesky of the
+11N x 11N far-field mobility, (11N)^3/3 flops.
+
 Usage: OPENBLAS_NUM_THREADS=1 python benchmarks/step_cost.py > benchmarks/results/step_cost.txt
+       OPENBLAS_NUM_THREADS=1 python benchmarks/step_cost.py --models stokesian  (those rows only)
 """
 
 from __future__ import annotations
 
+import argparse
 import os
 import platform
 import subprocess
@@ -49,10 +54,9 @@ def per_evaluation(n: int, cutoff: float, solver: str, steps: int,
     a different state, so the iterative solver's warm start is exercised as in a run)."""
     # pairwise: `cutoff` is the interaction cutoff; lubrication/stokesian: it is r_lub
     # (docs/dynamics.md "Hydrodynamic models").
-    keys = ({"cutoff": cutoff} if hydrodynamics == "pairwise" else
-            {"r_lub": cutoff, "hydrodynamics": hydrodynamics})
+    keys = ({"cutoff": cutoff} if hydrodynamics == "pairwise" else {"r_lub": cutoff})
     scene = Scene(n=n, c=0.1, Sq=1.0, beta=5.0, J_sh=1e-2, alpha2=1000.0, seed=1,
-                  solver=solver, dt=1e-3, **keys)
+                  solver=solver, dt=1e-3, hydrodynamics=hydrodynamics, **keys)
     sim = Simulation(scene)
     rows = []
     try:
@@ -73,6 +77,11 @@ def per_evaluation(n: int, cutoff: float, solver: str, steps: int,
 
 
 def main() -> None:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--models", nargs="+", choices=["pairwise", "lubrication", "stokesian"],
+                    default=["pairwise", "lubrication", "stokesian"],
+                    help="the hydrodynamic models whose rows to run (default: all)")
+    models = ap.parse_args().models
     model = subprocess.run(["lscpu"], capture_output=True, text=True).stdout
     model = next((ln.split(":", 1)[1].strip() for ln in model.splitlines()
                   if ln.startswith("Model name")), platform.processor())
@@ -95,10 +104,10 @@ def main() -> None:
         (64, 4.0, "sparse", 5, lub), (512, 4.0, "sparse", 2, lub),
         (512, 4.0, "iterative", 2, lub), (4096, 4.0, "iterative", 2, lub),
         (64, 3.0, "sparse", 5, lub), (512, 3.0, "sparse", 3, lub), (4096, 3.0, "sparse", 2, lub),
-        (64, 4.0, "dense", 3, sd),
+        (64, 4.0, "dense", 20, sd), (512, 4.0, "dense", 3, sd),
     ]
-    for n, cutoff, solver, evals, hydro in cases:
-        floor = (6 * n) ** 3 / 3 / rate
+    for n, cutoff, solver, evals, hydro in (c for c in cases if c[4] in models):
+        floor = ((11 if hydro == sd else 6) * n) ** 3 / 3 / rate
         r = per_evaluation(n, cutoff, solver, evals, hydro)
         label = ("every pair" if np.isinf(cutoff) else
                  f"cutoff {cutoff:g}a" if hydro == pw else f"r_lub {cutoff:g}a")
@@ -109,10 +118,12 @@ def main() -> None:
         print(f"{n:>5} {hydro:>11} {label:>14} {solver:>9} {r['pairs']:9.2e} {r['assembly']:9.2e} "
               f"{r['solve']:9.2e} {r['wall']:9.2e} {r['iterations']:7.1f} "
               f"{r['indefinite']:>3.1f} {floor:11.2e}", flush=True)
+    if pw not in models:
+        return
     # N = 4096, cutoff 4a, sparse direct: R is indefinite here, so every evaluation is a
     # sparse LU (about a minute): one evaluation, timed alone.
     scene = Scene(n=4096, c=0.1, Sq=1.0, beta=5.0, J_sh=1e-2, seed=1, cutoff=4.0,
-                  solver="sparse")
+                  solver="sparse", hydrodynamics=pw)
     sim = Simulation(scene)
     t0 = time.perf_counter()
     sim.velocities()

@@ -21,7 +21,8 @@ import time
 import squirmers
 from squirmers.stress import Rheometer
 
-BASE = dict(n=64, c=0.1, Sq=0.0, J_sh=1e-2, alpha2=1000.0, seed=1, initial_min_gap=0.01)
+BASE = dict(n=64, c=0.1, Sq=0.0, J_sh=1e-2, alpha2=1000.0, seed=1, initial_min_gap=0.01,
+            hydrodynamics="pairwise")  # as in the committed results
 SAMPLE_DT = 0.01  # stress sampled every 0.01 time units in every run
 
 

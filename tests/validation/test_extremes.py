@@ -67,8 +67,9 @@ CASES = {
     "G_bh=100": dict(G_bh=100.0),
     "G_bh=1000": dict(G_bh=1000.0),
     "c=0.01": dict(c=0.01),
-    "c=0.3": dict(c=0.3),
-    "N=2": dict(n=2),
+    # The default stokesian model's r_lub at most L/2: 2.41 at c = 0.3, 2.19 for N = 2.
+    "c=0.3": dict(c=0.3, r_lub=2.4),
+    "N=2": dict(n=2, r_lub=2.1),
     "stokesian": dict(n=27, hydrodynamics="stokesian"),
     "lubrication": dict(n=27, hydrodynamics="lubrication"),
     "matrix-free": dict(n=27, hydrodynamics="stokesian", solver="matrix-free", solver_tol=1e-8),
@@ -137,7 +138,7 @@ def test_one_squirmer_is_the_solitary_squirmer(tmp_path):
     (model.md (1.4)), to rounding. Control: the same sphere inert has U* = 0."""
     e = np.array([[0.6, 0.0, 0.8]])
     sc = squirmers.Scene(n=1, Sq=1.0, beta=5.0, initial="explicit", positions=[[1.0, 2.0, 3.0]],
-                         orientations=e)
+                         orientations=e, hydrodynamics="pairwise")
     U, W = Simulation(sc).velocities()
     b1, b2 = 1.5, 7.5
     assert np.abs(U - 2 / 3 * b1 * e).max() < 1e-14 and np.abs(W).max() < 1e-14
@@ -146,7 +147,8 @@ def test_one_squirmer_is_the_solitary_squirmer(tmp_path):
     strain[0, 1] = strain[1, 0] = 0.5
     expected = 20 * math.pi / 3 * strain + 4 * math.pi * b2 * (np.outer(e[0], e[0]) - np.eye(3) / 3)
     assert np.abs(H - expected).max() < 1e-12 * np.abs(expected).max()
-    inert = squirmers.Scene(n=1, Sq=0.0, initial="explicit", positions=[[1.0, 2.0, 3.0]], orientations=e)
+    inert = squirmers.Scene(n=1, Sq=0.0, initial="explicit", positions=[[1.0, 2.0, 3.0]], orientations=e,
+                            hydrodynamics="pairwise")
     assert np.abs(Simulation(inert).velocities()[0]).max() < 1e-14
 
 
