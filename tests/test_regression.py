@@ -1,19 +1,24 @@
 """Stored regression of the front door's scene (examples/quick.toml: the paper's baseline,
-N = 64, Sq = 1, beta = 5, the shipped pair database, AB4 dt = 5e-4, t = 0-2, <H> over 1-2)
-with the paper's pairwise hydrodynamics (the default until 2026-12-22, now stokesian: the
-tolerance below was derived from this run's measured sensitivity, which the stokesian run's
-would have to be measured for afresh):
-the seven stress pieces' sum <H> (3 x 3) against tests/data/quick_regression.json, with the
-solitary-squirming run of the same start stored beside it as the model that must miss.
+N = 64, Sq = 1, beta = 5, the shipped pair database, AB4 dt = 5e-4, t = 0-2, <H> over 1-2):
+the seven stress pieces' sum <H> (3 x 3) against tests/data/quick_regression.json, for the
+default stokesian hydrodynamics and for the paper's pairwise method, each with a model that
+must miss it.
 
 Regenerate (after a deliberate physics change, saying why in the commit):
     python tests/test_regression.py
-Tolerance, derived: this run amplifies a perturbation of the start. Measured by displacing
-every coordinate by 1e-13 (1e-10): <H> moves by at most 2.9e-10 (7.3e-9), i.e. by a factor
-<= 3e3. A different compiler or -march rounds each step differently by ~1e-15 a (positions
-~10 a, 1e-16 relative), which over 4000 steps is at most 4e-12 a at the start's
-amplification: 1.2e-8. Bound 1e-7 on every component (6e-9 of H_xy = 15.4). The solitary
-model's <H> differs by 19 (the squirming interactions), 2e8 times the bound."""
+
+Tolerances, derived: a run amplifies a perturbation of its start. A different compiler or
+-march rounds each step differently by ~1e-15 a (positions ~10 a, 1e-16 relative), which
+over 4000 steps is at most 4e-12 a, taken as a perturbation of the start.
+- stokesian (benchmarks/regression_sensitivity.py, results/regression_sensitivity.txt):
+  displacing every coordinate by +-1e-13 (+-1e-10) moves <H> by at most 9.8e-10 (2.7e-8), a
+  factor <= 1e4; 4e-12 a gives 4e-8. Bound 3e-7 on every component (2.5e-8 of H_xy = 11.9).
+  The rejected model: the pairwise method on the same start, whose <H> differs by 3.5
+  (1e7 times the bound). (The solitary model cannot be the control here: under stokesian
+  its squirmers swim into contact, docs/dynamics.md "The default model".)
+- pairwise: the same displacements moved <H> by at most 2.9e-10 (7.3e-9), a factor <= 3e3:
+  1.2e-8. Bound 1e-7 (6e-9 of H_xy = 15.4). The rejected model: the solitary squirming model
+  (no squirming interactions) on the same start, 19 away (2e8 times the bound)."""
 
 import json
 import sys
@@ -25,14 +30,14 @@ from squirmers import driver, runfile, scene_file
 
 ROOT = Path(__file__).resolve().parents[1]
 DATA = ROOT / "tests/data/quick_regression.json"
-TOL = 1e-7
+TOL = {"stokesian": 3e-7, "pairwise": 1e-7}
 
 
-def mean_stress(tmp_dir: Path, squirming: str = "pairdb") -> np.ndarray:
+def mean_stress(tmp_dir: Path, hydrodynamics: str, squirming: str = "pairdb") -> np.ndarray:
     spec = scene_file.load(ROOT / "examples/quick.toml")
     spec.scene.squirming = squirming
-    spec.scene.hydrodynamics = "pairwise"
-    path = tmp_dir / f"quick_{squirming}.h5"
+    spec.scene.hydrodynamics = hydrodynamics
+    path = tmp_dir / f"quick_{hydrodynamics}_{squirming}.h5"
     driver.run(spec, path, overwrite=True)
     with runfile.RunFile(path) as f:
         t, h = f.time, f.read("stress_pieces").sum(axis=1)
@@ -40,11 +45,21 @@ def mean_stress(tmp_dir: Path, squirming: str = "pairdb") -> np.ndarray:
 
 
 def test_quick_scene_stress_is_the_stored_one(tmp_path):
+    # The default scene as the front door runs it: stokesian.
+    assert scene_file.load(ROOT / "examples/quick.toml").scene.hydrodynamics == "stokesian"
     stored = json.loads(DATA.read_text())
-    h = mean_stress(tmp_path)
-    ref, wrong = np.array(stored["H_pairdb"]), np.array(stored["H_solitary"])
-    assert np.abs(h - ref).max() < TOL, np.abs(h - ref).max()
-    assert np.abs(wrong - ref).max() > 1e3 * TOL  # the solitary model fails this check
+    h = mean_stress(tmp_path, "stokesian")
+    ref, wrong = np.array(stored["H_stokesian"]), np.array(stored["H_pairwise"])
+    assert np.abs(h - ref).max() < TOL["stokesian"], np.abs(h - ref).max()
+    assert np.abs(wrong - ref).max() > 1e3 * TOL["stokesian"]  # pairwise fails this check
+
+
+def test_quick_scene_stress_of_the_papers_method_is_the_stored_one(tmp_path):
+    stored = json.loads(DATA.read_text())
+    h = mean_stress(tmp_path, "pairwise")
+    ref, wrong = np.array(stored["H_pairwise"]), np.array(stored["H_pairwise_solitary"])
+    assert np.abs(h - ref).max() < TOL["pairwise"], np.abs(h - ref).max()
+    assert np.abs(wrong - ref).max() > 1e3 * TOL["pairwise"]  # the solitary model fails it
 
 
 if __name__ == "__main__":
@@ -56,7 +71,8 @@ if __name__ == "__main__":
                "command": "python tests/test_regression.py",
                "git_commit": subprocess.run(["git", "-C", str(ROOT), "rev-parse", "HEAD"],
                                             capture_output=True, text=True).stdout.strip(),
-               "H_pairdb": mean_stress(Path(d)).tolist(),
-               "H_solitary": mean_stress(Path(d), "solitary").tolist()}
+               "H_stokesian": mean_stress(Path(d), "stokesian").tolist(),
+               "H_pairwise": mean_stress(Path(d), "pairwise").tolist(),
+               "H_pairwise_solitary": mean_stress(Path(d), "pairwise", "solitary").tolist()}
     DATA.write_text(json.dumps(out, indent=1) + "\n")
     print(f"wrote {DATA}", file=sys.stderr)
