@@ -13,8 +13,8 @@ over 4000 steps is at most 4e-12 a, taken as a perturbation of the start.
 - stokesian (benchmarks/regression_sensitivity.py, results/regression_sensitivity.txt):
   displacing every coordinate by +-1e-13 (+-1e-10) moves <H> by at most 9.8e-10 (2.7e-8), a
   factor <= 1e4; 4e-12 a gives 4e-8. Bound 3e-7 on every component (2.5e-8 of H_xy = 11.9).
-  The rejected model: the pairwise method on the same start, whose <H> differs by 3.5
-  (1e7 times the bound). (The solitary model cannot be the control here: under stokesian
+  The rejected model: the pairwise method on the same start, whose <H> differs by up to
+  10.4 (3.5 in H_xy; 3e7 times the bound). (The solitary model cannot be the control here: under stokesian
   its squirmers swim into contact, docs/dynamics.md "The default model".)
 - pairwise: the same displacements moved <H> by at most 2.9e-10 (7.3e-9), a factor <= 3e3:
   1.2e-8. Bound 1e-7 (6e-9 of H_xy = 15.4). The rejected model: the solitary squirming model
