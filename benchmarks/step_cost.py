@@ -67,7 +67,7 @@ def per_evaluation(n: int, cutoff: float, solver: str, steps: int,
             sim.advance(sim.state.t + scene.dt, 1)
             wall = time.perf_counter() - t0
             after = sim.timings()
-            calls = after["calls"] - before["calls"]
+            calls = after["updates"] - before["updates"]  # one model update per evaluation
             rows.append({k: (after[k] - before[k]) / calls
                          for k in ("pairs", "assembly", "solve", "iterations", "indefinite")}
                         | {"wall": wall / calls})
