@@ -83,7 +83,9 @@ def test_paper_h_xy_default_model(Sq, paper, tmp_path):
     # t = 100 and its H_xy is within 3 combined standard errors (the paper's 0.1 and our
     # block error). The same scene as campaign runs 0abdda896498eeb8 (inert: 13.84 +- 0.05,
     # 2726 CPU s) and 883b9761a1fd72db (baseline: 13.04 +- 0.38, 3608 CPU s): 45-60 CPU
-    # minutes each. Einstein (10.47) is rejected at either tolerance.
+    # minutes each. Einstein (10.47) is rejected at either tolerance. One seed passes the
+    # baseline; the mean over seeds 1-3 (13.30 +- 0.14, benchmarks/results/full_runs_default.txt)
+    # is 4.6 combined errors above 12.5: the seed-averaged claim is not reproduced.
     m, e, stops, completed = _default_model_run(tmp_path / "default.h5", Sq)
     print(f"default model, Sq = {Sq}: H_xy = {m:.3f} +- {e:.3f} (paper {paper}); "
           f"reached t = 100: {completed}; stops: {stops or 'none'}")
