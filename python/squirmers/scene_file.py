@@ -11,6 +11,7 @@
     Sq = 1.0                # 2 B1 / (3 a shear rate); inf: still fluid
     beta = 5.0              # B2 / B1
     squirming = "pairdb"    # the paper's model (default); "solitary": no squirming interactions
+    hydrodynamics = "stokesian"  # default; "pairwise": the paper's method; "lubrication"
     J_sh = 1e-2             # repulsion alpha1 in shear units (or J_sq = alpha1 / squirming)
     alpha2 = 1000.0
     seed = 1
