@@ -46,7 +46,7 @@ def _reject_einstein(paper, tol):
 INERT_GAP = (
     "the default model (stokesian: the Ewald-summed far field, exact near pairs), inert "
     "spheres, seed 1: H_xy = 13.84 +- 0.05 (campaign run 0abdda896498eeb8, the same scene; "
-    "13.66-13.84 over seeds 1-3), 1.0 above the paper's 12.8: not reproduced. The paper's "
+    "13.66-13.84 over seeds 1-4), 1.0 above the paper's 12.8: not reproduced. The paper's "
     "pairwise method gives 14.91 +- 0.10 (benchmarks/results/validation.txt)")
 
 
