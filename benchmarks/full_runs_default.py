@@ -14,6 +14,8 @@ import json
 import math
 from pathlib import Path
 
+from squirmers.analysis import seed_average
+
 ROOT = Path(__file__).resolve().parents[1]
 PAPER = {0.0: 12.8, 1.0: 12.5}  # §3 (L176), "error < +-0.1"
 
@@ -38,8 +40,7 @@ def main() -> None:
                   f"{s['H_xy[total]']:8.3f} {s['H_xy[total]_err']:6.3f} {s['min_gap_min']:9.2e}")
         h = [r["summary"]["H_xy[total]"] for r in sel]
         if len(h) >= 2:
-            m = sum(h) / len(h)
-            se = math.sqrt(sum((x - m) ** 2 for x in h) / (len(h) - 1) / len(h))
+            m, se = (float(v) for v in seed_average(h))
             cpu = [r["cpu_seconds"] for r in sel]
             print(f"# Sq = {sq:g}: {len(h)} seeds, H_xy = {m:.3f} +- {se:.3f} (standard error over "
                   f"seeds) against the paper's {PAPER[sq]}: {(m - PAPER[sq]) / math.hypot(se, 0.1):+.1f} "

@@ -34,7 +34,8 @@ Simulation make(const Scene& s) {
 
 Scene one_body(double Sq, const Vec3& x0, const Vec3& e0) {
   Scene s;
-  s.hydrodynamics = hydrodynamics::ModelKind::Pairwise;  // the engine's own resistance (no_interaction): one body, no far field
+  // The resistance passed in (no_interaction) is then the whole model: no far field.
+  s.hydrodynamics = hydrodynamics::ModelKind::Pairwise;
   s.n = 1;
   s.c = 0.01;
   s.Sq = Sq;
@@ -443,7 +444,8 @@ namespace {
 // gap 2 closing at 2·(2/3) = 4/3, contact at t = 1.5.
 Scene head_on() {
   Scene s;
-  s.hydrodynamics = hydrodynamics::ModelKind::Pairwise;  // the resistance passed in alone (no_interaction: none), no far field
+  // The resistance passed in (no_interaction) is then the whole model: no far field.
+  s.hydrodynamics = hydrodynamics::ModelKind::Pairwise;
   s.n = 2;
   s.Sq = INFINITY;
   s.J_sq = 0.0;  // no repulsion
