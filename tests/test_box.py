@@ -45,7 +45,7 @@ def test_offset_and_bad_cutoff():
         find_pairs(dom.lattice(0.0), np.zeros((2, 3)) + [[0, 0, 0], [3, 0, 0]], 6.0)
     with pytest.raises(ValueError, match="shape"):
         find_pairs(dom.lattice(0.0), np.zeros((4, 2)))
-    with pytest.raises(ValueError, match="lower triangular"):
-        Lattice.triclinic(np.array([[1.0, 0.5, 0], [0, 1, 0], [0, 0, 1]]))
+    with pytest.raises(ValueError, match="right-handed"):
+        Lattice.triclinic(np.array([[1.0, 0.5, 0], [0, -1, 0], [0, 0, 1]]))
     lat = Lattice.lees_edwards(10.0, 3.0)
     np.testing.assert_allclose(lat.rows @ lat.reciprocal.T, 2 * np.pi * np.eye(3), atol=1e-13)

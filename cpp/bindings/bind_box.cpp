@@ -29,11 +29,15 @@ py::tuple pairs_to_arrays(const box::PairList& pairs) {
 }  // namespace
 
 void bind_box(py::module_& m) {
-  auto b = m.def_submodule("box", "Periodic Lees-Edwards cube and unbounded domain (model.md §4)");
+  auto b = m.def_submodule("box", "Periodic Lees-Edwards cube, Kraynik-Reinelt box and unbounded domain (model.md §4)");
   py::class_<box::Domain>(b, "Domain")
       .def_static("unbounded", &box::Domain::unbounded)
       .def_static("lees_edwards", &box::Domain::lees_edwards, py::arg("side"),
                   py::arg("shear_rate"))
+      .def_static("kraynik_reinelt", &box::Domain::kraynik_reinelt, py::arg("side"),
+                  py::arg("strain_rate"))
+      .def("lattice_at", &box::Domain::lattice_at, py::arg("t"), "the lattice of images at time t")
+      .def_property_readonly("max_cutoff", &box::Domain::max_cutoff)
       .def_property_readonly("periodic", &box::Domain::periodic)
       .def_property_readonly("side", &box::Domain::side)
       .def_property_readonly("shear_rate", &box::Domain::shear_rate)

@@ -156,12 +156,13 @@ TEST(Lattice, ReciprocalVolumeWidthsAndValidation) {
   Mat3 le;
   le << 5.0, 0.0, 0.0, 1.5, 5.0, 0.0, 0.0, 0.0, 5.0;
   EXPECT_EQ(Lattice::lees_edwards(5.0, 1.5).rows(), Lattice::triclinic(le).rows());
+  EXPECT_TRUE(Lattice::triclinic(le).aligned());
   Mat3 bad = le;
-  bad(0, 1) = 0.1;
-  EXPECT_THROW(Lattice::triclinic(bad), std::invalid_argument);  // not lower triangular
-  bad = le;
   bad(1, 1) = -5.0;
-  EXPECT_THROW(Lattice::triclinic(bad), std::invalid_argument);  // diagonal ≤ 0
+  EXPECT_THROW(Lattice::triclinic(bad), std::invalid_argument);  // left-handed (det < 0)
+  bad = le;
+  bad.row(2) = bad.row(0) + bad.row(1);
+  EXPECT_THROW(Lattice::triclinic(bad), std::invalid_argument);  // degenerate
   EXPECT_THROW(Lattice::lees_edwards(5.0, std::nan("")), std::invalid_argument);
   EXPECT_FALSE(Lattice::unbounded().periodic());
 }
@@ -208,4 +209,46 @@ TEST(Neighbours, CellListMatchesBruteForceTriclinic) {
     expect_same_pairs(fast, find_pairs_brute(l, x, cutoff));
     EXPECT_GT(fast.size(), 0u);
   }
+}
+
+TEST(Lattice, RotatedLatticeRotatesEveryOperation) {
+  // A lattice that is not lower triangular (skewed() turned by a general rotation R: rows
+  // a_i R^T) is held as T Q (lattice.hpp). Every operation must commute with R: minimum
+  // image, wrap (up to the cell, which turns with it), fractional coordinates, volume,
+  // widths, max_cutoff and the cell-list pairs. The rotation costs a few roundings of
+  // |d| ≤ 50: 1e-12 absolute. Control: the same separations under the unrotated lattice
+  // differ (the lattice really is turned).
+  const Lattice l = skewed();
+  const Mat3 rot = (Eigen::AngleAxisd(0.7, Vec3(0.3, -0.5, 0.8).normalized()) *
+                    Eigen::AngleAxisd(-1.9, Vec3::UnitZ()))
+                       .toRotationMatrix();
+  const Lattice t = Lattice::triclinic(l.rows() * rot.transpose());
+  EXPECT_FALSE(t.aligned());
+  EXPECT_LT((t.triangular() - l.rows()).cwiseAbs().maxCoeff(), 1e-12);
+  EXPECT_NEAR(t.volume(), l.volume(), 1e-10);
+  EXPECT_NEAR(t.max_cutoff(), l.max_cutoff(), 1e-12);
+  EXPECT_LT((t.widths() - l.widths()).cwiseAbs().maxCoeff(), 1e-12);
+  const RowMatX3 x = random_points(200, -25.0, 25.0, 5);
+  int moved = 0;
+  for (int p = 0; p + 1 < x.rows(); ++p) {
+    const Vec3 d = (x.row(p + 1) - x.row(p)).transpose();
+    EXPECT_LT((t.minimum_image(rot * d) - rot * l.minimum_image(d)).norm(), 1e-12);
+    EXPECT_LT((t.fractional(rot * d) - l.fractional(d)).norm(), 1e-12);
+    EXPECT_LT((t.wrap(rot * d) - rot * l.wrap(d)).norm(), 1e-12);
+    if ((l.minimum_image(rot * d) - rot * l.minimum_image(d)).norm() > 1e-6) ++moved;
+  }
+  EXPECT_GT(moved, 150);
+  RowMatX3 xr = x * rot.transpose();
+  const auto cells = find_pairs(t, xr, 3.5), brute = find_pairs_brute(t, xr, 3.5);
+  ASSERT_EQ(cells.size(), brute.size());
+  EXPECT_GT(cells.size(), 5u);
+  for (size_t k = 0; k < cells.size(); ++k) {
+    EXPECT_EQ(cells[k].i, brute[k].i);
+    EXPECT_EQ(cells[k].j, brute[k].j);
+  }
+  // reduced() keeps the frame and the lattice.
+  const Lattice r = t.reduced();
+  const Mat3 n = r.rows() * t.rows().inverse();
+  EXPECT_LT((n - n.array().round().matrix()).cwiseAbs().maxCoeff(), 1e-12);
+  EXPECT_LT((r.frame() - t.frame()).cwiseAbs().maxCoeff(), 1e-12);
 }

@@ -1,7 +1,8 @@
 """Domains, lattices and pair search (model.md §4): ``Domain.unbounded()``,
 ``Domain.lees_edwards(side, shear_rate)`` (its ``lattice(delta)`` at image offset delta),
-``Lattice.lees_edwards(side, offset)``, ``Lattice.triclinic(rows)`` (rows a1, a2, a3 lower
-triangular), ``Lattice.unbounded()`` and ``find_pairs``.
+``Domain.kraynik_reinelt(side, strain_rate)`` (planar extension; every domain's
+``lattice_at(t)``), ``Lattice.lees_edwards(side, offset)``, ``Lattice.triclinic(rows)`` (any
+right-handed rows a1, a2, a3), ``Lattice.unbounded()`` and ``find_pairs``.
 
 Lengths in a. Positions are (N, 3) float64 C-contiguous arrays, passed without copies.
 """

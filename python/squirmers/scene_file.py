@@ -7,7 +7,7 @@
                             # paper's baseline
     n = 64                  # N
     c = 0.1                 # volume fraction
-    flow = "shear"          # or "planar-extension" (domain = "unbounded"; docs/extension.md)
+    flow = "shear"          # or "planar-extension" (periodic: the Kraynik-Reinelt box; docs/extension.md)
     Sq = 1.0                # 2 B1 / (3 a shear rate); inf: still fluid
     beta = 5.0              # B2 / B1
     squirming = "pairdb"    # the paper's model (default); "solitary": no squirming interactions

@@ -15,9 +15,29 @@ double fold(double v, double a, double inv_a) {
 }
 }  // namespace
 
+// rows = T Q by Gram–Schmidt on the rows (q1 ∥ a1, q2 ∥ a2 − (a2·q1) q1, q3 = q1 × q2); a
+// lower-triangular basis with positive diagonal gives q_k = e_k exactly and T = rows.
 Lattice::Lattice(bool periodic, const core::Mat3& rows)
-    : periodic_(periodic), rows_(rows), inv_diag_(Vec3::Zero()) {
-  if (periodic_) inv_diag_ = rows_.diagonal().cwiseInverse();
+    : periodic_(periodic),
+      rows_(rows),
+      tri_(rows),
+      frame_(core::Mat3::Identity()),
+      aligned_(true),
+      inv_diag_(Vec3::Zero()) {
+  if (!periodic_) return;
+  aligned_ = rows(0, 1) == 0.0 && rows(0, 2) == 0.0 && rows(1, 2) == 0.0 && rows(0, 0) > 0.0 &&
+             rows(1, 1) > 0.0 && rows(2, 2) > 0.0;
+  if (!aligned_) {
+    const Vec3 a1 = rows.row(0), a2 = rows.row(1);
+    const Vec3 q1 = a1.normalized();
+    const Vec3 q2 = (a2 - a2.dot(q1) * q1).normalized();
+    frame_.row(0) = q1;
+    frame_.row(1) = q2;
+    frame_.row(2) = q1.cross(q2);
+    tri_ = rows * frame_.transpose();
+    tri_(0, 1) = tri_(0, 2) = tri_(1, 2) = 0.0;  // round-off of the orthogonalisation
+  }
+  inv_diag_ = tri_.diagonal().cwiseInverse();
 }
 
 Lattice Lattice::unbounded() { return Lattice(false, core::Mat3::Zero()); }
@@ -25,15 +45,11 @@ Lattice Lattice::unbounded() { return Lattice(false, core::Mat3::Zero()); }
 Lattice Lattice::triclinic(const core::Mat3& rows) {
   if (!rows.allFinite())
     throw std::invalid_argument("lattice rows must be finite");
-  if (rows(0, 1) != 0.0 || rows(0, 2) != 0.0 || rows(1, 2) != 0.0)
+  const double scale = rows.row(0).norm() * rows.row(1).norm() * rows.row(2).norm();
+  if (!(rows.determinant() > 1e-12 * scale))
     throw std::invalid_argument(core::concat(
-        "lattice rows must be lower triangular (a1 = (a11, 0, 0), a2 = (a21, a22, 0)), got a1 = (",
-        rows(0, 0), ", ", rows(0, 1), ", ", rows(0, 2), "), a2 = (", rows(1, 0), ", ", rows(1, 1),
-        ", ", rows(1, 2), ")"));
-  for (int k = 0; k < 3; ++k)
-    if (!(rows(k, k) > 0.0))
-      throw std::invalid_argument(core::concat("lattice diagonal a", k + 1, k + 1,
-                                               " must be > 0, got ", rows(k, k)));
+        "lattice rows must be right-handed and independent (det > 1e-12 |a1||a2||a3| = ",
+        1e-12 * scale, "), got det = ", rows.determinant()));
   return Lattice(true, rows);
 }
 
@@ -52,12 +68,12 @@ core::Mat3 Lattice::reciprocal() const {
 }
 
 double Lattice::volume() const {
-  return periodic_ ? rows_(0, 0) * rows_(1, 1) * rows_(2, 2)
+  return periodic_ ? tri_(0, 0) * tri_(1, 1) * tri_(2, 2)
                    : std::numeric_limits<double>::infinity();
 }
 
 double Lattice::max_cutoff() const {
-  return periodic_ ? 0.5 * rows_.diagonal().minCoeff() : std::numeric_limits<double>::infinity();
+  return periodic_ ? 0.5 * tri_.diagonal().minCoeff() : std::numeric_limits<double>::infinity();
 }
 
 Vec3 Lattice::widths() const {
@@ -69,33 +85,46 @@ Vec3 Lattice::widths() const {
 
 Lattice Lattice::reduced() const {
   if (!periodic_) return *this;
-  core::Mat3 r = rows_;
-  r.row(2) -= std::nearbyint(r(2, 1) / r(1, 1)) * r.row(1);
-  r.row(2) -= std::nearbyint(r(2, 0) / r(0, 0)) * r.row(0);
-  r.row(1) -= std::nearbyint(r(1, 0) / r(0, 0)) * r.row(0);
-  return Lattice(true, r);
+  // Integer combinations of the rows, chosen on T (T and rows = T Q combine alike).
+  core::Mat3 t = tri_, r = rows_;
+  const double m32 = std::nearbyint(t(2, 1) / t(1, 1));
+  t.row(2) -= m32 * t.row(1);
+  r.row(2) -= m32 * r.row(1);
+  const double m31 = std::nearbyint(t(2, 0) / t(0, 0));
+  t.row(2) -= m31 * t.row(0);
+  r.row(2) -= m31 * r.row(0);
+  const double m21 = std::nearbyint(t(1, 0) / t(0, 0));
+  t.row(1) -= m21 * t.row(0);
+  r.row(1) -= m21 * r.row(0);
+  return Lattice(true, aligned_ ? t : r);
+}
+
+Vec3 Lattice::wrap_triangular(const Vec3& x) const {
+  Vec3 w = x;
+  const double n3 = std::floor(w.z() * inv_diag_.z());
+  w -= n3 * tri_.row(2).transpose();
+  const double n2 = std::floor(w.y() * inv_diag_.y());
+  w.y() -= n2 * tri_(1, 1);
+  w.x() -= n2 * tri_(1, 0);
+  w.x() = fold(w.x(), tri_(0, 0), inv_diag_.x());
+  w.y() = fold(w.y(), tri_(1, 1), inv_diag_.y());
+  w.z() = fold(w.z(), tri_(2, 2), inv_diag_.z());
+  return w;
 }
 
 Vec3 Lattice::wrap(const Vec3& x) const {
   if (!periodic_) return x;
-  Vec3 w = x;
-  const double n3 = std::floor(w.z() * inv_diag_.z());
-  w -= n3 * rows_.row(2).transpose();
-  const double n2 = std::floor(w.y() * inv_diag_.y());
-  w.y() -= n2 * rows_(1, 1);
-  w.x() -= n2 * rows_(1, 0);
-  w.x() = fold(w.x(), rows_(0, 0), inv_diag_.x());
-  w.y() = fold(w.y(), rows_(1, 1), inv_diag_.y());
-  w.z() = fold(w.z(), rows_(2, 2), inv_diag_.z());
-  return w;
+  if (aligned_) return wrap_triangular(x);
+  return frame_.transpose() * wrap_triangular(frame_ * x);
 }
 
 Vec3 Lattice::fractional(const Vec3& x) const {
   if (!periodic_) return x;
-  // Forward substitution through the lower-triangular rows: x = s1 a1 + s2 a2 + s3 a3.
-  const double s3 = x.z() * inv_diag_.z();
-  const double s2 = (x.y() - s3 * rows_(2, 1)) * inv_diag_.y();
-  const double s1 = (x.x() - s2 * rows_(1, 0) - s3 * rows_(2, 0)) * inv_diag_.x();
+  // Forward substitution through the lower-triangular T: Q x = s1 t1 + s2 t2 + s3 t3.
+  const Vec3 v = aligned_ ? x : Vec3(frame_ * x);
+  const double s3 = v.z() * inv_diag_.z();
+  const double s2 = (v.y() - s3 * tri_(2, 1)) * inv_diag_.y();
+  const double s1 = (v.x() - s2 * tri_(1, 0) - s3 * tri_(2, 0)) * inv_diag_.x();
   return {s1, s2, s3};
 }
 

@@ -338,6 +338,12 @@ bool RosenbrockW2::step(VectorXd& y, double& t, double t_end) {
 
 // ---------------------------------------------------------------- memory (restarts)
 
+void AdamsBashforth4::transform_history(double, const HistoryFix& fix) {
+  // history_[k] = f_{n−k}, evaluated at t0 + (n − k)·dt.
+  for (size_t k = 0; k < history_.size(); ++k)
+    fix(history_[k], t0_ + static_cast<double>(n_ - static_cast<long>(k)) * dt_);
+}
+
 IntegratorMemory AdamsBashforth4::memory() const {
   IntegratorMemory m;
   m.scalars = {t0_, static_cast<double>(n_)};

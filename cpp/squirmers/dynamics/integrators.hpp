@@ -63,6 +63,11 @@ class Integrator {
   // Save and restore the memory; restore() throws std::invalid_argument if it does not fit.
   virtual IntegratorMemory memory() const = 0;
   virtual void restore(const IntegratorMemory& m) = 0;
+  // A change of variables between steps at time t (the Kraynik–Reinelt wrap of positions,
+  // dynamics/simulation.cpp): fix(f, τ) turns every stored right-hand side f, evaluated at
+  // time τ, into that of the new variables.
+  using HistoryFix = std::function<void(Eigen::VectorXd& f, double tau)>;
+  virtual void transform_history(double t, const HistoryFix& fix) = 0;
   long evaluations() const { return evaluations_; }
   long rejected() const { return rejected_; }
 
@@ -81,6 +86,7 @@ class AdamsBashforth4 final : public Integrator {
   bool step(Eigen::VectorXd& y, double& t, double t_end) override;
   IntegratorMemory memory() const override;
   void restore(const IntegratorMemory& m) override;
+  void transform_history(double t, const HistoryFix& fix) override;
 
  private:
   double dt_;
@@ -110,6 +116,9 @@ class RosenbrockW2 final : public Integrator {
   bool step(Eigen::VectorXd& y, double& t, double t_end) override;
   IntegratorMemory memory() const override;
   void restore(const IntegratorMemory& m) override;
+  void transform_history(double t, const HistoryFix& fix) override {
+    if (have_f0_) fix(f0_, t);
+  }
   double next_step() const { return h_; }
 
  private:
@@ -128,6 +137,9 @@ class DormandPrince54 final : public Integrator {
   bool step(Eigen::VectorXd& y, double& t, double t_end) override;
   IntegratorMemory memory() const override;
   void restore(const IntegratorMemory& m) override;
+  void transform_history(double t, const HistoryFix& fix) override {
+    if (have_k1_) fix(k1_, t);
+  }
   double next_step() const { return h_; }
 
  private:

@@ -62,14 +62,11 @@ void Scene::validate() const {
     throw std::invalid_argument(concat("c must be < pi/6 = ", kLatticePacking,
                                        " (simple cubic close packing) for a lattice start, got ", c));
   if (initial == InitialKind::Explicit) check_explicit_state(n, positions, orientations);
-  if (flow == FlowKind::PlanarExtension && domain == DomainKind::Periodic)
-    throw std::invalid_argument(
-        "flow 'planar-extension' needs domain 'unbounded': a periodic box that follows the extension "
-        "(Kraynik–Reinelt) is not built yet");
   require_greater("dt", dt, 0.0);
   require_greater("tol", tol, 0.0);
-  model_spec().validate(domain == DomainKind::Periodic ? 0.5 * side()
-                                                       : std::numeric_limits<double>::infinity());
+  // The pair cutoffs must fit every lattice of the run: L/2 in the Lees–Edwards cube, the
+  // Kraynik–Reinelt box's smallest max_cutoff (0.4728 L) in planar extension.
+  model_spec().validate(make_domain().max_cutoff());
 }
 
 void check_explicit_state(int n, box::ConstRefX3 x, box::ConstRefX3 e) {
@@ -109,9 +106,11 @@ Scene Scene::with_explicit_repulsion() const {
 }
 
 box::Domain Scene::make_domain() const {
-  return domain == DomainKind::Periodic
-             ? box::Domain::lees_edwards(side(), sheared() ? 1.0 : 0.0)
-             : box::Domain::unbounded();
+  if (domain != DomainKind::Periodic) return box::Domain::unbounded();
+  // Planar extension in a periodic box: the Kraynik–Reinelt box at ε̇ = 1 (in still fluid
+  // the flow is off and the box is the plain cube).
+  if (flow == FlowKind::PlanarExtension && sheared()) return box::Domain::kraynik_reinelt(side(), 1.0);
+  return box::Domain::lees_edwards(side(), sheared() ? 1.0 : 0.0);
 }
 
 forcing::Forcing Scene::forcing() const {

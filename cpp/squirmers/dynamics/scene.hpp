@@ -29,8 +29,8 @@ constexpr double kBaselineRepulsion = 1e-2;
 
 enum class DomainKind { Periodic, Unbounded };
 // The background flow at unit rate (forcing.hpp): simple shear, γ̇ = 1 (the paper's), or
-// planar extension, E∞ = diag(1, −1, 0) (ε̇ = 1; the unbounded domain only until the
-// Kraynik–Reinelt box exists; docs/extension.md).
+// planar extension, E∞ = diag(1, −1, 0) (ε̇ = 1; a periodic box is then the Kraynik–Reinelt
+// box, box/kraynik_reinelt.hpp; docs/extension.md).
 enum class FlowKind { Shear, PlanarExtension };
 enum class InitialKind { Random, Lattice, Explicit };
 enum class IntegratorKind { AB4, DoPri5, RosW };

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <limits>
 #include <utility>
+#include <vector>
 
 #include "squirmers/hydrodynamics/pair/default_resistance.hpp"
 #include "squirmers/core/errors.hpp"
@@ -57,7 +58,7 @@ Simulation::Simulation(Scene&& scene, std::unique_ptr<hydrodynamics::Model> mode
                                                 kStiffGap);
       auto jacobian = [this, gaps](const VectorXd& y, double t, const VectorXd& f) {
         const CMapX3 x(y.data(), n_, 3), e(y.data() + 3 * n_, n_, 3);
-        const box::Lattice lattice = balance_.domain().lattice(balance_.domain().offset(t));
+        const box::Lattice lattice = balance_.domain().lattice_at(t);
         // The suspension's mobility at y (the model's plan is the last evaluation's, at y).
         const GapJacobian::Mobility mobility = [&](const Eigen::MatrixXd& B, Eigen::MatrixXd& U) {
           balance_.prepare(x, e, lattice);
@@ -83,6 +84,10 @@ Simulation::Simulation(Scene&& scene, std::unique_ptr<hydrodynamics::Model> mode
       c = {scene_.positions, scene_.orientations};
       break;
   }
+  // Kraynik–Reinelt: the cell at t = 0 is the cube turned about z (kraynik_reinelt.hpp), so
+  // the cube's draws, turned with it, are a start in that cell with the same gaps.
+  if (scene_.initial != InitialKind::Explicit && balance_.domain().wraps_positions())
+    c.x = c.x * balance_.domain().kraynik_reinelt_box().rotation();
   set_state(c.x, c.e, 0.0);
   step_ = 0;
 }
@@ -100,7 +105,7 @@ State Simulation::state() const {
 void Simulation::set_state(box::ConstRefX3 x, box::ConstRefX3 e, double t) {
   check_explicit_state(n_, x, e);
   core::require_finite("t", t);
-  const GapInfo g = smallest_gap(balance_.domain().lattice(balance_.domain().offset(t)), x);
+  const GapInfo g = smallest_gap(balance_.domain().lattice_at(t), x);
   if (!(g.gap > 0.0))
     throw std::invalid_argument(core::concat("positions: spheres ", g.i, " and ", g.j,
                                              " overlap (surface gap ", g.gap, " must be > 0)"));
@@ -125,7 +130,7 @@ void Simulation::velocities(RowMatX3& U, RowMatX3& W) {
 
 void Simulation::rhs(const VectorXd& y, double t, VectorXd& f) {
   CMapX3 x(y.data(), n_, 3), e(y.data() + 3 * n_, n_, 3);
-  balance_.solve(x, e, balance_.domain().lattice(balance_.domain().offset(t)), U_, W_);
+  balance_.solve(x, e, balance_.domain().lattice_at(t), U_, W_);
   f.resize(6 * n_);
   MapX3 dx(f.data(), n_, 3), de(f.data() + 3 * n_, n_, 3);
   const core::Vec3 w_inf = balance_.forcing().omega_inf();
@@ -161,6 +166,7 @@ Trajectory Simulation::advance(double t_end, long record_every) {
   bool last_recorded = false;
   while (integrator_->step(y_, t_, t_end)) {
     ++step_;
+    if (balance_.domain().wraps_positions()) wrap_into_cell();
     // The last evaluation of every step is at the accepted state, so its pair list's
     // smallest gap is that state's.
     min_gap_seen_ = std::min(min_gap_seen_, balance_.min_gap());
@@ -169,6 +175,27 @@ Trajectory Simulation::advance(double t_end, long record_every) {
   }
   if (!last_recorded) record(out);
   return out;
+}
+
+void Simulation::wrap_into_cell() {
+  const box::Lattice l = lattice();
+  MapX3 x(y_.data(), n_, 3);
+  std::vector<std::pair<int, core::Vec3>> moved;
+  for (int i = 0; i < n_; ++i) {
+    const core::Vec3 xi = x.row(i).transpose();
+    const core::Vec3 w = l.wrap(xi);
+    if (w != xi) {
+      moved.emplace_back(i, xi - w);
+      x.row(i) = w.transpose();
+    }
+  }
+  if (moved.empty()) return;
+  const core::Mat3& gradient = balance_.forcing().gradient;
+  const box::Domain& d = balance_.domain();
+  integrator_->transform_history(t_, [&](VectorXd& f, double tau) {
+    const core::Mat3 g = gradient * d.image_map(tau - t_);
+    for (const auto& [i, v] : moved) f.segment<3>(3 * i) -= g * v;
+  });
 }
 
 Checkpoint Simulation::checkpoint() const {

@@ -1,7 +1,9 @@
 // The engine: a scene, its state (positions, orientations, time, step, image offset) and
 // the integrator that advances it, over the force balance of model.md §3.
 //
-// Positions are unwrapped (box/domain.hpp); wrapped ones are available for output. The
+// Positions are unwrapped (box/domain.hpp) in shear and the unbounded fluid, and kept in the
+// cell in the Kraynik–Reinelt box (wrapped after every step, the integrator's stored
+// right-hand sides changed with them: wrap_into_cell); wrapped ones are available for output. The
 // right-hand side is dx_i/dt = u∞(x_i) + U*_i, de_i/dt = (Ω∞ + Ω*_i) × e_i (model.md §9).
 // Results are bit-for-bit reproducible for a given scene, seed and build: one thread, fixed
 // summation order (pairs sorted), seeded initial states.
@@ -90,7 +92,7 @@ class Simulation {
   long rejected_steps() const { return integrator_->rejected(); }
   ForceBalance& force_balance() { return balance_; }
   // The lattice of images at the current time.
-  box::Lattice lattice() const { return balance_.domain().lattice(balance_.domain().offset(t_)); }
+  box::Lattice lattice() const { return balance_.domain().lattice_at(t_); }
 
  private:
   // The one constructor the others call: the model given, or made from the scene over
@@ -100,6 +102,10 @@ class Simulation {
              hydrodynamics::ResistanceFunctions resistance);
   void rhs(const Eigen::VectorXd& y, double t, Eigen::VectorXd& f);
   static void project(Eigen::VectorXd& y);
+  // Kraynik–Reinelt: every position moved to its image in the cell of lattice_at(t), and the
+  // integrator's right-hand sides with it (the image x − v(τ) of a particle moved by the
+  // lattice vector v = v(t) has dx/dt lower by Γ·v(τ), v(τ) = Φ(τ − t) v; U* is periodic).
+  void wrap_into_cell();
   void record(Trajectory& out) const;
 
   Scene scene_;

@@ -26,7 +26,7 @@ Frame Runner::next_frame() {
   double gap;
   if (next_ == 0) {
     const dynamics::State s = sim_.state();
-    gap = dynamics::smallest_gap(sim_.domain().lattice(s.offset), s.x).gap;
+    gap = dynamics::smallest_gap(sim_.lattice(), s.x).gap;
   } else {
     // Record only the final state of the advance (record_every larger than any step count).
     const auto tr = sim_.advance(settings_.frame_time(next_), std::numeric_limits<long>::max());
@@ -66,19 +66,17 @@ Frame Runner::frame(long index, double min_gap) {
   f.x.resize(n, 3);
   f.image = ImageX3::Zero(n, 3);
   f.edges.setZero();
-  const double L = d.side();
-  if (d.periodic()) f.edges << L, 0, 0, s.offset, L, 0, 0, 0, L;
+  const box::Lattice lattice = sim_.lattice();
+  // The cell's rows a1, a2, a3 (Lees–Edwards: (L, 0, 0), (δ, L, 0), (0, 0, L)).
+  if (d.periodic()) f.edges = lattice.rows();
   for (int i = 0; i < n; ++i) {
     const core::Vec3 xu = s.x.row(i).transpose();
-    const core::Vec3 xw = d.lattice(s.offset).wrap(xu);
+    const core::Vec3 xw = lattice.wrap(xu);
     f.x.row(i) = xw.transpose();
     if (d.periodic()) {
-      // xu − xw = i·a + j·b + k·c with b = (δ, L, 0): solve the triangular system.
-      const core::Vec3 dd = xu - xw;
-      const double j = std::nearbyint(dd.y() / L);
-      f.image(i, 0) = static_cast<std::int64_t>(std::nearbyint((dd.x() - j * s.offset) / L));
-      f.image(i, 1) = static_cast<std::int64_t>(j);
-      f.image(i, 2) = static_cast<std::int64_t>(std::nearbyint(dd.z() / L));
+      // xu − xw = i·a1 + j·a2 + k·a3: its fractional coordinates, integers up to rounding.
+      const core::Vec3 n_img = lattice.fractional(xu - xw);
+      for (int k = 0; k < 3; ++k) f.image(i, k) = static_cast<std::int64_t>(std::nearbyint(n_img[k]));
     }
   }
   f.polar_order = s.e.colwise().sum().transpose() / static_cast<double>(n);

@@ -25,7 +25,7 @@ struct Frame {
   core::RowMatX3 x;        // (N, 3) positions wrapped into the box (unbounded: as they are), a
   ImageX3 image;           // (N, 3) lattice images: unwrapped = x + image · edges
   core::RowMatX3 e;        // (N, 3) unit orientations
-  core::Mat3 edges;        // rows: box vectors (L,0,0), (δ,L,0), (0,0,L); zero if unbounded
+  core::Mat3 edges;        // rows: the cell's a1, a2, a3 (Lees–Edwards (L,0,0), (δ,L,0), (0,0,L)); zero if unbounded
   double offset = 0.0;     // Lees–Edwards image offset δ(t), a
   double min_gap = 0.0;    // smallest surface gap r/a − 2 (minimum image), +∞ if N = 1
   core::Vec3 polar_order;  // (1/N) Σ e_i
