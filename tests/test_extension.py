@@ -1,5 +1,5 @@
 """Planar extension, u = (x, -y, 0) at unit strain rate (scene key ``flow``,
-docs/extension.md), in the unbounded domain: one sphere, a bottom-heavy squirmer and two
+docs/extension.md), in the unbounded domain (the periodic box: test_kraynik_reinelt.py): one sphere, a bottom-heavy squirmer and two
 inert spheres against their exact answers, each with the simple-shear path as the control
 that must fail; and the flow key through scene files and run files."""
 
@@ -133,8 +133,9 @@ def test_two_inert_spheres_follow_the_batchelor_green_trajectory():
 
 def test_flow_key_in_scene_files_and_run_files(tmp_path):
     """``flow`` round-trips through a scene file and a run file, names itself when wrong,
-    and is refused with the periodic box (no Kraynik-Reinelt lattice yet). A shear scene's
-    text has no flow line, so its campaign key is the one of earlier versions."""
+    and in a periodic box makes the Kraynik-Reinelt box (tests/test_kraynik_reinelt.py). A
+    shear scene's text has no flow line, so its campaign key is the one of earlier
+    versions."""
     text = "[scene]\nn = 8\ndomain = \"unbounded\"\nflow = \"planar-extension\"\n[run]\nt_end = 0.01\nframe_interval = 0.01\naverage_from = 0.0\n"
     spec = scene_file.loads(text)
     assert spec.scene.flow == "planar-extension"
@@ -146,5 +147,4 @@ def test_flow_key_in_scene_files_and_run_files(tmp_path):
         assert f.spec.scene.flow == "planar-extension"
     with pytest.raises(ValueError, match="flow must be one of shear, planar-extension"):
         squirmers.Scene(flow="extension").validate()
-    with pytest.raises(ValueError, match="flow 'planar-extension' needs domain 'unbounded'"):
-        squirmers.Scene(flow="planar-extension").validate()
+    squirmers.Scene(flow="planar-extension").validate()

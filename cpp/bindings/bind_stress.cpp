@@ -81,6 +81,17 @@ void bind_stress(py::module_& m) {
           },
           py::arg("positions").noconvert(), py::arg("orientations").noconvert(),
           py::arg("delta"))
+      .def(
+          "evaluate_at",
+          [](StressEvaluator& ev, box::ConstRefX3 x, box::ConstRefX3 e, double t) {
+            ParticleStress p;
+            {
+              py::gil_scoped_release release;
+              p = ev.evaluate_at(x, e, t);
+            }
+            return to_dict(p);
+          },
+          py::arg("positions").noconvert(), py::arg("orientations").noconvert(), py::arg("t"))
       .def_property_readonly("domain", &StressEvaluator::domain);
 
   py::class_<Rheometer>(s, "Rheometer")

@@ -125,7 +125,9 @@ class Summary:
     H: {"total", "shearing", "squirming", "bottom_heaviness": {component: Estimate}} with the
     components of STRESS_COMPONENTS (H_xy, H_yx, H_sym, H_anti, N1, N2 in mu a^3 gamma-dot);
     eta_xy, eta_yx, phi1, phi2 of the total; U, Omega: (x, y, z) Estimates of the particle
-    averages of U*, Omega*; min_gap: the smallest surface gap of the record (no error)."""
+    averages of U*, Omega*; min_gap: the smallest surface gap of the record (no error);
+    eta_E, eta_2: the extensional viscosities of the total (``extensional_rheology``) when
+    the record's flow is planar extension, else None."""
 
     H: dict[str, dict[str, Estimate]]
     eta_xy: Estimate
@@ -135,13 +137,17 @@ class Summary:
     U: tuple[Estimate, Estimate, Estimate]
     Omega: tuple[Estimate, Estimate, Estimate]
     min_gap: float
+    eta_E: Estimate | None = None
+    eta_2: Estimate | None = None
 
     def table(self) -> dict[str, Estimate]:
         """The flat table {name: Estimate} that ``format_table`` prints and run summaries
-        store: H_<component>[<part>], eta_xy, eta_yx, phi1, phi2, U*_x ..., Omega*_z,
-        min_gap."""
+        store: H_<component>[<part>], eta_xy, eta_yx, phi1, phi2, (eta_E, eta_2 in
+        extension), U*_x ..., Omega*_z, min_gap."""
         out = {f"H_{k}[{part}]": v for part, comps in self.H.items() for k, v in comps.items()}
         out.update(eta_xy=self.eta_xy, eta_yx=self.eta_yx, phi1=self.phi1, phi2=self.phi2)
+        if self.eta_E is not None:
+            out.update(eta_E=self.eta_E, eta_2=self.eta_2)
         for label, vec in (("U*", self.U), ("Omega*", self.Omega)):
             out.update({f"{label}_{ax}": v for ax, v in zip("xyz", vec)})
         out["min_gap"] = Estimate(self.min_gap, 0.0)
@@ -167,11 +173,16 @@ def summarize(record: RheologyRecord, t_from: float = 20.0, n_blocks: int = 8) -
         H[part] = {k: estimate(getattr(r, field)) for k, field in STRESS_COMPONENTS.items()}
     total = rheology(parts["total"], c)
     U, W = record.U[sel], record.W[sel]
+    ext = None
+    if record.scene.flow == "planar-extension":
+        ext = extensional_rheology(parts["total"], c)
     return Summary(H=H, eta_xy=estimate(total.eta_xy), eta_yx=estimate(total.eta_yx),
                    phi1=estimate(total.phi1), phi2=estimate(total.phi2),
                    U=tuple(estimate(U[:, i]) for i in range(3)),
                    Omega=tuple(estimate(W[:, i]) for i in range(3)),
-                   min_gap=float(np.min(record.min_gap)))
+                   min_gap=float(np.min(record.min_gap)),
+                   eta_E=estimate(ext.eta_E) if ext else None,
+                   eta_2=estimate(ext.eta_2) if ext else None)
 
 
 def format_table(table: dict[str, Estimate] | Summary, title: str = "") -> str:
@@ -248,31 +259,37 @@ def _offsets(times, side: float, shear_rate: float) -> np.ndarray:
     return np.array([dom.offset(float(t)) for t in np.atleast_1d(times)])
 
 
-def pair_gaps(positions, side: float, offsets) -> np.ndarray:
+def pair_gaps(positions, side: float, offsets, lattices=None) -> np.ndarray:
     """Surface gaps r/a - 2 of every minimum-image pair of every state: positions (K, N, 3),
-    offsets (K,) the Lees-Edwards image offsets. Returns a flat array of K N (N-1)/2 gaps."""
+    offsets (K,) the Lees-Edwards image offsets, or ``lattices`` (K box Lattices, e.g. the
+    Kraynik-Reinelt box's ``lattice_at(t)``) in their place. Returns a flat array of
+    K N (N-1)/2 gaps."""
     x = np.asarray(positions, dtype=np.float64)
+    if lattices is None:
+        lattices = [_core.box.Lattice.lees_edwards(float(side), float(dk))
+                    for dk in np.atleast_1d(offsets)]
     gaps = []
-    for xk, dk in zip(x, np.atleast_1d(offsets)):
-        lattice = _core.box.Lattice.lees_edwards(float(side), float(dk))
+    for xk, lattice in zip(x, lattices):
         _, _, _, r = _core.box.find_pairs(lattice, np.ascontiguousarray(xk),
                                           _core.box.NO_CUTOFF, False)
         gaps.append(np.asarray(r) - 2.0)
     return np.concatenate(gaps) if gaps else np.empty(0)
 
 
-def pair_distribution(positions, side: float, offsets, edges=None):
+def pair_distribution(positions, side: float, offsets, edges=None, lattices=None):
     """p(r) (paper 3.1) against the surface gap eps: positions (K, N, 3) of K states in the
-    periodic cube of side L with Lees-Edwards offsets (K,). Normalised by the number of
-    pairs a uniform distribution puts in each bin of the minimum-image cube,
-    K N(N-1)/2 V_bin/L^3, so uniform gives 1 at every gap (beyond L/2 too; NaN in bins
-    beyond the cube's corner). Returns (edges, p, counts); edges default to ``gap_bins()``."""
+    periodic cube of side L with Lees-Edwards offsets (K,) (or ``lattices`` as in
+    ``pair_gaps``). Normalised by the number of pairs a uniform distribution puts in each
+    bin of the minimum-image cube, K N(N-1)/2 V_bin/L^3, so uniform gives 1 at every gap
+    (beyond L/2 too; NaN in bins beyond the cube's corner; in the Kraynik-Reinelt box the
+    normalisation is exact below its smallest max_cutoff, 0.47 L, only). Returns
+    (edges, p, counts); edges default to ``gap_bins()``."""
     x = np.asarray(positions, dtype=float)
     if x.ndim != 3 or x.shape[2] != 3:
         raise ValueError(f"positions must have shape (K, N, 3), got {x.shape}")
     edges = gap_bins() if edges is None else np.asarray(edges, dtype=float)
     k, n = x.shape[0], x.shape[1]
-    counts, _ = np.histogram(pair_gaps(x, side, offsets), bins=edges)
+    counts, _ = np.histogram(pair_gaps(x, side, offsets, lattices), bins=edges)
     vol = minimum_image_shell_volume(edges[:-1] + 2.0, edges[1:] + 2.0, side)
     expected = k * 0.5 * n * (n - 1) * vol / side**3
     # Bins beyond the cube's corner (r > L sqrt3 / 2) hold no pair: p is undefined there.
@@ -285,8 +302,12 @@ def record_pair_distribution(record: RheologyRecord, t_from: float = 20.0, edges
     sel = record.state_t >= t_from - 1e-9
     shear = 1.0 if math.isfinite(record.scene.Sq) else 0.0
     side = record.scene.side
-    return pair_distribution(record.positions[sel], side,
-                             _offsets(record.state_t[sel], side, shear), edges)
+    times = record.state_t[sel]
+    if record.scene.flow == "planar-extension" and shear:
+        box = _core.box.Domain.kraynik_reinelt(float(side), 1.0)
+        return pair_distribution(record.positions[sel], side, None, edges,
+                                 [box.lattice_at(float(t)) for t in times])
+    return pair_distribution(record.positions[sel], side, _offsets(times, side, shear), edges)
 
 
 def orientation_distribution(orientations, axis: int, bins: int = 18):

@@ -105,8 +105,8 @@ class StressEvaluator:
 
     def __call__(self, positions, orientations, t: float = 0.0) -> ParticleStress:
         """ParticleStress of positions (N, 3), unit orientations (N, 3) at time t (which sets
-        the Lees-Edwards offset). Raises RuntimeError (squirmers.SimulationError) for
-        touching spheres."""
+        the Lees-Edwards offset, or the Kraynik-Reinelt lattice in planar extension). Raises
+        RuntimeError (squirmers.SimulationError) for touching spheres."""
         x = np.ascontiguousarray(positions, dtype=np.float64)
         e = np.ascontiguousarray(orientations, dtype=np.float64)
         for name, a in (("positions", x), ("orientations", e)):
@@ -117,7 +117,7 @@ class StressEvaluator:
         if not np.all(np.isfinite(e)) or np.any(np.linalg.norm(e, axis=1) == 0):
             raise ValueError("orientations must be finite and non-zero")
         e = np.ascontiguousarray(e / np.linalg.norm(e, axis=1, keepdims=True))
-        return _from_dict(self._cpp_obj.evaluate(x, e, self.offset(t)))
+        return _from_dict(self._cpp_obj.evaluate_at(x, e, float(t)))
 
 
 def particle_stress(scene: Scene, positions, orientations, t: float = 0.0,

@@ -79,7 +79,7 @@ def describe(path: str | Path) -> str:
         lines.append(f"  scene: N = {s.n}, c = {s.c:g}, Sq = {s.Sq:g}, beta = {s.beta:g}, "
                      f"G_bh = {s.G_bh}, G_bh_shear = {s.G_bh_shear}, J_sh = {s.J_sh}, "
                      f"J_sq = {s.J_sq}, alpha2 = {s.alpha2:g}, seed = {s.seed}, "
-                     f"{s.domain}, {s.integrator} dt = {s.dt:g}")
+                     f"{s.domain}, flow = {s.flow}, {s.hydrodynamics}, {s.integrator} dt = {s.dt:g}")
         r = spec.run
         lines.append(f"  run: t = 0-{r.t_end:g}, averages over {r.average_from:g}-{r.t_end:g}, "
                      f"a frame every {r.frame_interval:g} ({r.frames + 1} frames), restart every "

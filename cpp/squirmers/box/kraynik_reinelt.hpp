@@ -14,7 +14,7 @@
 //
 // lattice(s) takes the in-plane rows D(s mod ε_p) a_{1,2}(0) to their Lagrange–Gauss reduced
 // basis (shortest first, |a1·a2| ≤ |a1|²/2, right-handed), so that its max_cutoff() (half
-// the shortest image distance, or L/2) stays ≥ smallest_max_cutoff() = 0.4728 L all period.
+// the shortest image distance, or L/2) stays ≥ smallest_max_cutoff() = 0.4724 L all period.
 #pragma once
 
 #include "squirmers/box/lattice.hpp"

@@ -65,7 +65,7 @@ void Scene::validate() const {
   require_greater("dt", dt, 0.0);
   require_greater("tol", tol, 0.0);
   // The pair cutoffs must fit every lattice of the run: L/2 in the Lees–Edwards cube, the
-  // Kraynik–Reinelt box's smallest max_cutoff (0.4728 L) in planar extension.
+  // Kraynik–Reinelt box's smallest max_cutoff (0.4724 L) in planar extension.
   model_spec().validate(make_domain().max_cutoff());
 }
 

@@ -95,4 +95,9 @@ ParticleStress StressEvaluator::evaluate(box::ConstRefX3 x, box::ConstRefX3 e, d
   return evaluate_stress(balance_, x, e, balance_.domain().lattice(delta));
 }
 
+ParticleStress StressEvaluator::evaluate_at(box::ConstRefX3 x, box::ConstRefX3 e, double t) {
+  core::require_finite("t", t);
+  return evaluate_stress(balance_, x, e, balance_.domain().lattice_at(t));
+}
+
 }  // namespace squirmers::stress

@@ -88,6 +88,9 @@ class StressEvaluator {
                   std::shared_ptr<const forcing::SquirmingModel> squirming);
   // x, e as above; delta the domain's image offset (Lees–Edwards) of this configuration.
   ParticleStress evaluate(box::ConstRefX3 x, box::ConstRefX3 e, double delta);
+  // The same at time t, in the domain's lattice of that time (lattice_at(t): Lees–Edwards
+  // at offset(t), Kraynik–Reinelt at strain ε̇t).
+  ParticleStress evaluate_at(box::ConstRefX3 x, box::ConstRefX3 e, double t);
   const box::Domain& domain() const { return balance_.domain(); }
   dynamics::ForceBalance& force_balance() { return balance_; }
 

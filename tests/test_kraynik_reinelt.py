@@ -1,0 +1,203 @@
+"""Planar extension in a periodic box: the Kraynik-Reinelt box (box/kraynik_reinelt.hpp,
+docs/extension.md). The lattice itself (period, remap, minimum image, the Ewald sum on the
+turned lattice) is tested in cpp/tests/test_kraynik_reinelt.cpp; here the engine in it: the
+wrap of positions into the cell with the integrators' history shifted, a large box tending
+to the unbounded answer, a suspension through several remaps, run files and their resume,
+and the scene's limits."""
+
+import math
+
+import numpy as np
+import pytest
+from conftest import assert_same_trajectory, tiny_text
+
+import squirmers
+from squirmers import _core, analysis, driver, runfile, scene_file, summary
+from squirmers.dynamics import Simulation
+from squirmers.stress import StressEvaluator
+
+E_EXT = np.diag([1.0, -1.0, 0.0])
+PERIOD = math.log((3 + math.sqrt(5)) / 2)  # the strain period
+
+
+def _box(side):
+    return _core.box.Domain.kraynik_reinelt(float(side), 1.0)
+
+
+def _explicit(positions, orientations, side, **keys):
+    n = len(positions)
+    return squirmers.Scene(n=n, c=n * 4 * math.pi / 3 / side**3, domain="periodic",
+                           flow="planar-extension", initial="explicit", positions=positions,
+                           orientations=orientations, **keys)
+
+
+def _ab4_without_history_shift(x0, box, dt, t_end):
+    """The control: AB4 (RK4 start) on x' = E x for one point wrapped into the cell after
+    every step like the engine, but with its stored right-hand sides left as they were."""
+    f = lambda x: E_EXT @ x  # noqa: E731
+    x, t, hist = np.array(x0, dtype=float), 0.0, []
+    hist.append(f(x))
+    for n in range(int(round(t_end / dt))):
+        if n < 3:
+            k1 = hist[-1]
+            k2 = f(x + 0.5 * dt * k1)
+            k3 = f(x + 0.5 * dt * k2)
+            k4 = f(x + dt * k3)
+            x = x + dt / 6 * (k1 + 2 * k2 + 2 * k3 + k4)
+        else:
+            x = x + dt / 24 * (55 * hist[-1] - 59 * hist[-2] + 37 * hist[-3] - 9 * hist[-4])
+        t = (n + 1) * dt
+        hist.append(f(x))
+        x = np.array(box.lattice_at(t).wrap(x))
+    return x, t
+
+
+@pytest.mark.parametrize("integrator", ["ab4", "dopri5", "rosw"])
+def test_one_sphere_is_wrapped_exactly_with_the_history_shifted(integrator):
+    """An inert sphere at x0 = (5, 2, 3) in a box of side 12 is carried affinely,
+    x(t) = (5e^t, 2e^-t, 3): unwrapped it would reach x = 100 at t = 3, three strain
+    periods. The engine keeps it in the cell, wrapping it (and shifting the integrator's
+    stored right-hand sides by Gamma.v(tau), Simulation::wrap_into_cell) whenever it leaves:
+    every recorded position is an image of the exact one, to the integrator's error. Bound:
+    AB4 at dt = 1e-3 integrates x' = x with global relative error ~ (251/720) dt^4 t ~ 1e-12
+    of |x| <= 100; dopri5 and rosw at tol 1e-10 per step over <= 3000 steps: 1e-7 covers all
+    three. Control: the same AB4 without the history shift is off by more than 1e-3 (a
+    lattice vector's flow velocity, |Gamma v| ~ L, for up to four steps after each wrap)."""
+    side, x0 = 12.0, [5.0, 2.0, 3.0]
+    sc = _explicit([x0], [[1.0, 0.0, 0.0]], side, Sq=0.0, dt=1e-3, tol=1e-10,
+                   integrator=integrator, hydrodynamics="pairwise")
+    tr = Simulation(sc).advance(3.0, record_every=50)
+    box = _box(side)
+    worst, wrapped = 0.0, 0
+    for t, x in zip(tr.t, tr.positions):
+        exact = np.array([5 * math.exp(t), 2 * math.exp(-t), 3.0])
+        lattice = box.lattice_at(float(t))
+        worst = max(worst, np.abs(lattice.minimum_image(x[0] - exact)).max())
+        wrapped += np.abs(x[0] - exact).max() > 1.0
+        assert np.abs(np.array(lattice.wrap(x[0])) - x[0]).max() < 1e-12  # in the cell
+    assert tr.t[-1] == pytest.approx(3.0)
+    assert wrapped > len(tr.t) / 2
+    assert worst < 1e-7
+    if integrator == "ab4":
+        x_bad, t_bad = _ab4_without_history_shift(x0, box, 1e-3, 3.0)
+        exact = np.array([5 * math.exp(t_bad), 2 * math.exp(-t_bad), 3.0])
+        assert np.abs(box.lattice_at(t_bad).minimum_image(x_bad - exact)).max() > 1e-3
+
+
+def _pair_in_extension(domain, side, dt=1e-3):
+    """Two inert spheres (stokesian) from r0 = (0.4, 4, 0.3) over t = 0-1.2 (r from 4.03 to
+    2.19, as in test_extension.py's Batchelor-Green check): the final relative position."""
+    r0 = np.array([0.4, 4.0, 0.3])
+    base = np.array([0.3, 0.1, 0.2]) * side if domain == "periodic" else np.zeros(3)
+    x0, e0 = [base, base + r0], [[0, 0, 1.0], [0, 0, 1.0]]
+    keys = dict(Sq=0.0, dt=dt, hydrodynamics="stokesian", r_lub=4.0)
+    if domain == "periodic":
+        sc = _explicit(x0, e0, side, **keys)
+    else:
+        sc = squirmers.Scene(n=2, domain="unbounded", flow="planar-extension",
+                             initial="explicit", positions=x0, orientations=e0, **keys)
+    tr = Simulation(sc).advance(1.2, record_every=10**6)
+    d = tr.positions[-1, 1] - tr.positions[-1, 0]
+    if domain == "periodic":
+        d = np.array(_box(side).lattice_at(float(tr.t[-1])).minimum_image(d))
+    return d
+
+
+def test_a_large_box_tends_to_the_unbounded_answer():
+    """The pair's relative trajectory in Kraynik-Reinelt boxes of side 12, 24 and 48 against
+    the unbounded fluid (the same stokesian model, RPY far field instead of the Ewald sum).
+    The images add an O(c) disturbance (c = 2 (4pi/3)/L^3, the mean-field interaction with
+    the periodic array): measured 1.2c, 0.6c, 1.1c at L = 12, 24, 48 (and 1.2c at 96),
+    so |difference| <= 2c, and the difference falls as L^-3 (at least 20x from 12 to 48,
+    where c falls 64x). The spheres cross the cell boundary and are wrapped in the periodic
+    runs (base at 0.3 L in x, stretched by e^1.2). Control: the box of side 12 differs by
+    more than c/2 (the periodic far field is there)."""
+    ref = _pair_in_extension("unbounded", None)
+    err = {}
+    for side in (12.0, 24.0, 48.0):
+        c = 2 * 4 * math.pi / 3 / side**3
+        err[side] = np.abs(_pair_in_extension("periodic", side) - ref).max()
+        assert err[side] <= 2 * c, (side, err[side], c)
+    assert err[12.0] > 0.5 * 2 * 4 * math.pi / 3 / 12.0**3
+    assert err[12.0] > 20 * err[48.0]
+
+
+def _suspension(**keys):
+    return scene_file.loads(tiny_text(flow="planar-extension", c=0.05, Sq=1.0, beta=5.0,
+                                      seed=2, t_end=2.0, average_from=1.0, **keys))
+
+
+def test_suspension_runs_through_remaps_and_resumes_bit_for_bit(tmp_path):
+    """Eight squirmers (Sq = 1, beta = 5, the pair database) at c = 0.05 over t = 0-2, two
+    strain periods, a frame every 0.02: positions stay in the cell of each frame's lattice (the edges written
+    are its rows), a run stopped after 40 frames and resumed is the same file bit for bit
+    (wrapped positions and shifted history restart exactly), and the summary carries the
+    extensional viscosities. Control: the frames' edges change (the lattice deforms) and
+    differ from the Lees-Edwards cube."""
+    ref, cut = tmp_path / "ref.h5", tmp_path / "cut.h5"
+    driver.run(_suspension(), ref)
+    driver.prepare(_suspension(), cut)
+    assert driver.execute(cut, stop_after=40) == 40
+    assert driver.execute(cut) == 101
+    assert_same_trajectory(ref, cut)
+    import h5py
+
+    with h5py.File(ref, "r") as f:
+        x = f["particles/all/position/value"][()]
+        edges = f["particles/all/box/edges/value"][()]
+        t = f["particles/all/position/time"][()]
+    side = squirmers.Scene(n=8, c=0.05).side
+    box = _box(side)
+    for tk, xk, ek in zip(t, x, edges):
+        lattice = box.lattice_at(float(tk))
+        np.testing.assert_allclose(ek, lattice.rows, atol=1e-12)
+        for xi in xk:  # in the cell: wrapping changes nothing
+            assert np.abs(np.array(lattice.wrap(xi)) - xi).max() < 1e-12
+    assert np.abs(edges[-1] - edges[0]).max() > 1.0
+    assert np.abs(edges[0] - side * np.eye(3)).max() > 1.0
+    with runfile.RunFile(ref) as f:
+        s = analysis.summarize(summary.rheology_record(f), t_from=1.0, n_blocks=4)
+    assert s.eta_E is not None and "eta_E" in s.table()
+
+
+def test_stress_is_continuous_through_the_remap():
+    """The same suspension carried by the flow across t = PERIOD, where the lattice's basis
+    is reset to its first one (a change of basis only): the stress of the configuration
+    x(t) = D(t) x(0) (all spheres carried affinely) evaluated at t = PERIOD -+ 1e-7 differs
+    by O(1e-7) relative (the configuration moves by 1e-7 L); so does the lattice of t = 0,
+    the same lattice. Control: the configuration in the lattice of strain 0.01 later, not its
+    own (its images 0.01 L away from where they belong), changes H by 2.2e-2 of its largest
+    entry: more than 1e-2."""
+    sc = squirmers.Scene(n=8, c=0.05, flow="planar-extension", Sq=0.0, seed=2, r_lub=3.0)
+    sim = Simulation(sc)
+    x0, e0 = sim.state.positions, sim.state.orientations
+    ev = StressEvaluator(sc)
+
+    def carried(t):
+        return np.ascontiguousarray(x0 * np.array([math.exp(t), math.exp(-t), 1.0]))
+
+    eta = 1e-7
+    h_before = ev(carried(PERIOD - eta), e0, PERIOD - eta).mean()
+    h_after = ev(carried(PERIOD + eta), e0, PERIOD + eta).mean()
+    scale = np.abs(h_before).max()
+    assert np.abs(h_after - h_before).max() < 1e-5 * scale
+    # The lattice of t = 0 is the lattice of t = PERIOD (the box returns to itself).
+    assert np.abs(ev(carried(PERIOD + eta), e0, 0.0).mean() - h_before).max() < 1e-5 * scale
+    h_wrong = ev(carried(PERIOD + eta), e0, PERIOD + 0.01).mean()
+    assert np.abs(h_wrong - h_before).max() > 1e-2 * scale
+
+
+def test_scene_limits_in_the_box():
+    """A periodic scene in planar extension is the Kraynik-Reinelt box; pair cutoffs must
+    fit its narrowest lattice, 0.4724 L (refused above, naming the bound); still fluid
+    (Sq = inf) keeps the plain cube."""
+    sc = squirmers.Scene(n=64, c=0.1, flow="planar-extension")
+    sc.validate()
+    side = sc.side
+    with pytest.raises(ValueError, match="r_lub"):
+        squirmers.Scene(n=8, c=0.1, flow="planar-extension", r_lub=0.49 * squirmers.Scene(
+            n=8, c=0.1).side).validate()
+    assert _box(side).max_cutoff == pytest.approx(0.4724 * side, rel=2e-4)
+    still = Simulation(squirmers.Scene(n=8, c=0.05, flow="planar-extension", r_lub=3.0,
+                                       Sq=math.inf))
+    assert still.state.offset == 0.0
