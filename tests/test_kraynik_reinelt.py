@@ -20,8 +20,8 @@ E_EXT = np.diag([1.0, -1.0, 0.0])
 PERIOD = math.log((3 + math.sqrt(5)) / 2)  # the strain period
 
 
-def _box(side):
-    return _core.box.Domain.kraynik_reinelt(float(side), 1.0)
+def _box(side, gradient=E_EXT):
+    return _core.box.Domain.kraynik_reinelt(float(side), np.asarray(gradient, dtype=float))
 
 
 def _explicit(positions, orientations, side, **keys):
@@ -201,3 +201,97 @@ def test_scene_limits_in_the_box():
     still = Simulation(squirmers.Scene(n=8, c=0.05, flow="planar-extension", r_lub=3.0,
                                        Sq=math.inf))
     assert still.state.offset == 0.0
+
+
+def _mixed(chi):
+    return np.array([[0.0, 1.0, 0.0], [chi, 0.0, 0.0], [0.0, 0.0, 0.0]])
+
+
+def _expm(g, t, terms=60):
+    out, term = np.eye(3), np.eye(3)
+    for k in range(1, terms):
+        term = term @ g * (t / k)
+        out = out + term
+    return out
+
+
+@pytest.mark.parametrize("chi", [0.5, -0.5])
+def test_mixed_flow_one_sphere_in_the_box_and_unbounded(chi):
+    """The mixed flow u = (y, chi x, 0): an inert sphere has U* = 0, turns at
+    Omega_inf = -(1 - chi)/2 z and carries the stresslet (20pi/3) E_inf (unbounded: exact to
+    rounding, 1e-12 of 20pi/3). In the generalised Kraynik-Reinelt box (side 12) it is carried
+    as x(t) = e^{Gamma t} x0 (series, 60 terms) and kept in the cell, an image of the exact
+    position to AB4's error (dt = 1e-3 on rates <= 1 over t = 3 with |x| <= e^{0.71*3} 7, or
+    over t = 6 of the closed orbit, |x| < 7, where chi < 0: 1e-8), and where chi > 0 it is
+    wrapped at the remaps (where chi < 0 the cell turns with it and it stays inside). Control: simple shear's stresslet (chi = 0) differs by (20pi/3) chi/2 off the
+    diagonal."""
+    g = _mixed(chi)
+    x0 = [5.0, 2.0, 3.0]
+    keys = dict(Sq=0.0, dt=1e-3, hydrodynamics="stokesian", flow="mixed", flow_parameter=chi)
+    unb = squirmers.Scene(n=1, domain="unbounded", initial="explicit", positions=[x0],
+                          orientations=[[1.0, 0.0, 0.0]], **keys)
+    sim = Simulation(unb)
+    U, W = sim.velocities()
+    assert np.abs(U).max() < 1e-12 and np.abs(W).max() < 1e-12
+    e_inf = 0.5 * (g + g.T)
+    H = StressEvaluator(unb)(np.array([x0]), np.array([[0.0, 0.0, 1.0]])).mean()
+    assert np.abs(H - 20 * math.pi / 3 * e_inf).max() < 1e-12 * 20 * math.pi / 3
+    shear = 20 * math.pi / 3 * 0.5 * (np.array(_mixed(0.0)) + np.array(_mixed(0.0)).T)
+    assert np.abs(H - shear).max() > 0.9 * 20 * math.pi / 3 * abs(chi) / 2
+    tr = sim.advance(1.0)
+    angle = -(1 - chi) / 2 * tr.t[-1]  # e turns about z at Omega_inf
+    assert np.abs(tr.orientations[-1, 0] - [math.cos(angle), math.sin(angle), 0.0]).max() < 1e-9
+    side = 12.0
+    box = _box(side, g)
+    per = squirmers.Scene(n=1, c=4 * math.pi / 3 / side**3, domain="periodic", initial="explicit",
+                          positions=[x0], orientations=[[1.0, 0.0, 0.0]], **keys)
+    tr = Simulation(per).advance(3.0 if chi > 0 else 6.0, record_every=100)
+    worst = max(np.abs(box.lattice_at(float(t)).minimum_image(x[0] - _expm(g, t) @ x0)).max()
+                for t, x in zip(tr.t, tr.positions))
+    assert worst < 1e-8
+    moved = max(np.abs(x[0] - _expm(g, t) @ x0).max() for t, x in zip(tr.t, tr.positions))
+    assert moved > 1.0 or chi < 0  # carried affinely it keeps its place in the cell (chi < 0)
+
+
+def test_mixed_flow_suspension_starts_in_its_sheared_cell_and_runs_a_period():
+    """Eight inert spheres at c = 0.05 in the box of chi = 0.5 (strain period
+    ln((3 + sqrt5)/2)/sqrt(0.5) = 1.36): the random start is drawn in the sheared cell of
+    t = 0 (no pair closer than initial_min_gap by minimum image), and the run passes a remap
+    without an overlap, positions kept in the cell. Control: the cell at t = 0 is not a cube
+    (its rows are not orthogonal)."""
+    sc = squirmers.Scene(n=8, c=0.05, flow="mixed", flow_parameter=0.5, Sq=0.0, r_lub=3.0,
+                         dt=1e-3, seed=4, initial_min_gap=0.2)
+    sim = Simulation(sc)
+    box = sc.to_core().make_domain()
+    rows = np.array(box.lattice_at(0.0).rows)
+    assert abs(rows[0] @ rows[1]) > 1.0
+    x = sim.state.positions
+    pairs = _core.box.find_pairs(box.lattice_at(0.0), np.ascontiguousarray(x), _core.box.NO_CUTOFF, False)
+    assert np.min(pairs[3]) >= 2.2 - 1e-12
+    tr = sim.advance(1.6, record_every=100)
+    assert tr.t[-1] == pytest.approx(1.6) and np.min(tr.min_gap) > 0
+    for t, xk in zip(tr.t, tr.positions):
+        lattice = box.lattice_at(float(t))
+        assert all(np.abs(np.array(lattice.wrap(xi)) - xi).max() < 1e-12 for xi in xk)
+
+
+def test_flows_without_a_box_are_refused_and_keys_stay():
+    """Uniaxial extension runs unbounded (a sphere's stresslet (20pi/3) diag(1, -1/2, -1/2))
+    and is refused in a periodic box naming why; the mixed flow refuses chi = 0 and chi
+    outside [-1, 1]; flow_parameter is written only for the mixed flow, so the texts (and
+    campaign keys) of other scenes are unchanged."""
+    unb = squirmers.Scene(n=1, domain="unbounded", initial="explicit", positions=[[1.0, 2, 3]],
+                          orientations=[[1.0, 0, 0]], Sq=0.0, flow="uniaxial-extension")
+    H = StressEvaluator(unb)(np.array([[1.0, 2, 3]]), np.array([[1.0, 0, 0]])).mean()
+    assert np.abs(H - 20 * math.pi / 3 * np.diag([1.0, -0.5, -0.5])).max() < 1e-11
+    with pytest.raises(ValueError, match="uniaxial-extension' needs domain 'unbounded'.*Kraynik"):
+        squirmers.Scene(flow="uniaxial-extension").validate()
+    with pytest.raises(ValueError, match="flow_parameter must lie in \\[-1, 1\\] without 0"):
+        squirmers.Scene(flow="mixed", flow_parameter=0.0).validate()
+    with pytest.raises(ValueError, match="flow_parameter must lie in \\[-1, 1\\], got 1.5"):
+        squirmers.Scene(flow="mixed", flow_parameter=1.5).validate()
+    text = scene_file.dumps(scene_file.loads("[scene]\nflow = \"planar-extension\"\n"))
+    assert "flow_parameter" not in text
+    mixed = scene_file.dumps(scene_file.loads("[scene]\nflow = \"mixed\"\nflow_parameter = 0.25\n"))
+    assert "flow_parameter = 0.25" in mixed
+    assert scene_file.loads(mixed).scene.flow_parameter == 0.25

@@ -35,7 +35,7 @@ void bind_box(py::module_& m) {
       .def_static("lees_edwards", &box::Domain::lees_edwards, py::arg("side"),
                   py::arg("shear_rate"))
       .def_static("kraynik_reinelt", &box::Domain::kraynik_reinelt, py::arg("side"),
-                  py::arg("strain_rate"))
+                  py::arg("gradient"), "the Kraynik-Reinelt box of the planar flow u = gradient . x")
       .def("lattice_at", &box::Domain::lattice_at, py::arg("t"), "the lattice of images at time t")
       .def_property_readonly("max_cutoff", &box::Domain::max_cutoff)
       .def_property_readonly("periodic", &box::Domain::periodic)

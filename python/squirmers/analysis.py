@@ -303,8 +303,8 @@ def record_pair_distribution(record: RheologyRecord, t_from: float = 20.0, edges
     shear = 1.0 if math.isfinite(record.scene.Sq) else 0.0
     side = record.scene.side
     times = record.state_t[sel]
-    if record.scene.flow == "planar-extension" and shear:
-        box = _core.box.Domain.kraynik_reinelt(float(side), 1.0)
+    if record.scene.flow in ("planar-extension", "mixed") and shear:
+        box = record.scene.to_core().make_domain()  # the Kraynik-Reinelt box
         return pair_distribution(record.positions[sel], side, None, edges,
                                  [box.lattice_at(float(t)) for t in times])
     return pair_distribution(record.positions[sel], side, _offsets(times, side, shear), edges)

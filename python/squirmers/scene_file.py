@@ -7,7 +7,8 @@
                             # paper's baseline
     n = 64                  # N
     c = 0.1                 # volume fraction
-    flow = "shear"          # or "planar-extension" (periodic: the Kraynik-Reinelt box; docs/extension.md)
+    flow = "shear"          # or "planar-extension", "mixed" (u = (y, chi x, 0), chi =
+                            # flow_parameter), "uniaxial-extension" (unbounded); docs/extension.md
     Sq = 1.0                # 2 B1 / (3 a shear rate); inf: still fluid
     beta = 5.0              # B2 / B1
     squirming = "pairdb"    # the paper's model (default); "solitary": no squirming interactions
@@ -240,6 +241,8 @@ def dumps(spec: RunSpec) -> str:
             # flow: written only when it is not simple shear, so that a shear scene's text (and
             # its campaign key) is the one of the versions before the key existed.
             continue
+        if name == "flow_parameter" and spec.scene.flow != "mixed":
+            continue  # the mixed flow's chi only: other scenes' texts (and keys) stay as they were
         if _KINDS[name] == "rows":
             v = [[float(x) for x in row] for row in v]
         elif _KINDS[name] == "vec3":

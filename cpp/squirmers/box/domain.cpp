@@ -19,11 +19,9 @@ Domain Domain::lees_edwards(double side, double shear_rate) {
   return Domain(DomainKind::LeesEdwards, side, shear_rate);
 }
 
-Domain Domain::kraynik_reinelt(double side, double strain_rate) {
-  core::require_greater("side", side, 0.0);
-  core::require_finite("strain_rate", strain_rate);
-  Domain d(DomainKind::KraynikReinelt, side, strain_rate);
-  d.extension_.emplace(side);
+Domain Domain::kraynik_reinelt(double side, const core::Mat3& gradient) {
+  Domain d(DomainKind::KraynikReinelt, side, 0.0);
+  d.extension_.emplace(side, gradient);
   return d;
 }
 
@@ -45,10 +43,7 @@ double Domain::max_cutoff() const {
 core::Mat3 Domain::image_map(double tau) const {
   core::Mat3 m = core::Mat3::Identity();
   if (kind_ == DomainKind::LeesEdwards) m(0, 1) = shear_rate_ * tau;
-  if (kind_ == DomainKind::KraynikReinelt) {
-    m(0, 0) = std::exp(shear_rate_ * tau);
-    m(1, 1) = std::exp(-shear_rate_ * tau);
-  }
+  if (kind_ == DomainKind::KraynikReinelt) m = extension_->image_map(tau);
   return m;
 }
 

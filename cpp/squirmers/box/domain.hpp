@@ -38,16 +38,16 @@ class Domain {
   // Periodic cube of side L (> 0) with Lees–Edwards images sheared at rate shear_rate
   // (aγ̇ units; 0 gives a plain periodic cube).
   static Domain lees_edwards(double side, double shear_rate);
-  // The Kraynik–Reinelt box of side L (> 0) in planar extension at strain rate ε̇ (finite,
-  // aε̇ units; u∞ = ε̇(x, −y, 0)).
-  static Domain kraynik_reinelt(double side, double strain_rate);
+  // The Kraynik–Reinelt box of side L (> 0) in the planar flow of velocity gradient Γ
+  // (planar extension, the mixed planar flows; box/kraynik_reinelt.hpp for what is refused).
+  static Domain kraynik_reinelt(double side, const core::Mat3& gradient);
 
   DomainKind kind() const { return kind_; }
   bool periodic() const { return kind_ != DomainKind::Unbounded; }
   // Positions are kept in the cell (Kraynik–Reinelt) rather than unwrapped.
   bool wraps_positions() const { return kind_ == DomainKind::KraynikReinelt; }
   double side() const { return side_; }
-  double shear_rate() const { return shear_rate_; }  // γ̇ (Lees–Edwards) or ε̇ (K–R)
+  double shear_rate() const { return shear_rate_; }  // γ̇ (Lees–Edwards; 0 otherwise)
 
   // Image offset δ(t) = (γ̇ L t) mod L in [0, L); 0 for the other domains.
   double offset(double t) const;
@@ -55,18 +55,17 @@ class Domain {
   // The lattice of images at offset δ (the Lees–Edwards cube), or the unbounded fluid.
   // Kraynik–Reinelt: std::logic_error (use lattice_at).
   Lattice lattice(double delta) const;
-  // The lattice of images at time t: lattice(offset(t)), or the Kraynik–Reinelt lattice at
-  // strain ε̇t.
+  // The lattice of images at time t: lattice(offset(t)), or the Kraynik–Reinelt lattice
+  // of time t.
   Lattice lattice_at(double t) const {
-    return kind_ == DomainKind::KraynikReinelt ? extension_->lattice(shear_rate_ * t)
-                                               : lattice(offset(t));
+    return kind_ == DomainKind::KraynikReinelt ? extension_->lattice(t) : lattice(offset(t));
   }
   // The largest pair cutoff every lattice of the run allows: L/2, or the Kraynik–Reinelt
   // smallest_max_cutoff() (∞ unbounded).
   double max_cutoff() const;
   // Φ(τ), the map that carries a lattice vector (a vector between images) over a time τ as
-  // the images move with the flow: Lees–Edwards I + γ̇τ x̂ŷᵀ, Kraynik–Reinelt
-  // diag(e^{ε̇τ}, e^{−ε̇τ}, 1), unbounded I.
+  // the images move with the flow: Lees–Edwards I + γ̇τ x̂ŷᵀ, Kraynik–Reinelt e^{Γτ}
+  // (diag(e^{ε̇τ}, e^{−ε̇τ}, 1) in planar extension), unbounded I.
   core::Mat3 image_map(double tau) const;
   // The Kraynik–Reinelt box (std::logic_error for the other domains).
   const KraynikReinelt& kraynik_reinelt_box() const;

@@ -85,6 +85,38 @@ Configuration random_configuration(int n, double side, bool periodic, double min
   return c;
 }
 
+Configuration random_configuration_in(const box::Lattice& lattice, int n, double min_gap,
+                                      std::uint64_t seed) {
+  if (!lattice.periodic()) throw std::invalid_argument("random_configuration_in needs a periodic lattice");
+  if (!(min_gap >= 0.0)) throw std::invalid_argument(core::concat("initial_min_gap must be >= 0, got ", min_gap));
+  Random rng(seed);
+  Configuration c;
+  c.x.resize(n, 3);
+  c.e.resize(n, 3);
+  const double r_min2 = (2.0 + min_gap) * (2.0 + min_gap);
+  const long max_tries = 1'000'000;
+  for (int p = 0; p < n; ++p) {
+    for (long tries = 0;; ++tries) {
+      if (tries >= max_tries)
+        throw std::invalid_argument(core::concat(
+            "c = ", n * 4.0 * M_PI / 3.0 / lattice.volume(), " with initial_min_gap = ", min_gap,
+            " is too dense for random placement: sphere ", p, " of ", n, " not placed in ",
+            max_tries, " tries"));
+      const Vec3 s(rng.uniform(0, 1), rng.uniform(0, 1), rng.uniform(0, 1));
+      const Vec3 trial = lattice.rows().transpose() * s;
+      bool ok = true;
+      for (int q = 0; q < p && ok; ++q)
+        ok = lattice.minimum_image(c.x.row(q).transpose() - trial).squaredNorm() >= r_min2;
+      if (ok) {
+        c.x.row(p) = trial.transpose();
+        break;
+      }
+    }
+  }
+  for (int p = 0; p < n; ++p) c.e.row(p) = rng.unit_vector().transpose();
+  return c;
+}
+
 Configuration lattice_configuration(int n, double side, std::uint64_t seed) {
   const int m = static_cast<int>(std::lround(std::cbrt(static_cast<double>(n))));
   if (m * m * m != n)

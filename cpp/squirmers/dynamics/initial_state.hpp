@@ -21,6 +21,13 @@ struct Configuration {
 Configuration random_configuration(int n, double side, bool periodic, double min_gap,
                                    std::uint64_t seed, double offset = 0.0);
 
+// N centres uniform in the cell of any periodic lattice (fractional coordinates uniform in
+// [0, 1)³), each accepted when its minimum-image surface gap to every earlier one is
+// ≥ min_gap (an O(N) test per trial); orientations uniform. For the sheared cells of the
+// mixed-flow boxes (box/kraynik_reinelt.hpp). Same error as above.
+Configuration random_configuration_in(const box::Lattice& lattice, int n, double min_gap,
+                                      std::uint64_t seed);
+
 // m³ = N centres at ((i + 1/2)h, (j + 1/2)h, (k + 1/2)h), h = L/m; orientations uniform.
 Configuration lattice_configuration(int n, double side, std::uint64_t seed);
 

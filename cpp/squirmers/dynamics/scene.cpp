@@ -62,6 +62,18 @@ void Scene::validate() const {
     throw std::invalid_argument(concat("c must be < pi/6 = ", kLatticePacking,
                                        " (simple cubic close packing) for a lattice start, got ", c));
   if (initial == InitialKind::Explicit) check_explicit_state(n, positions, orientations);
+  // χ of the mixed flow u = (y, χx, 0): any scene holds a value in [−1, 1]; the mixed flow
+  // excludes 0 (simple shear: flow = "shear").
+  if (!(flow_parameter >= -1.0 && flow_parameter <= 1.0))
+    throw std::invalid_argument(concat("flow_parameter must lie in [-1, 1], got ", flow_parameter));
+  if (flow == FlowKind::Mixed && flow_parameter == 0.0)
+    throw std::invalid_argument(
+        "flow_parameter must lie in [-1, 1] without 0 for flow = \"mixed\" (chi of u = (y, chi x, "
+        "0); chi = 0 is flow = \"shear\"), got 0");
+  if (flow == FlowKind::UniaxialExtension && domain == DomainKind::Periodic && sheared())
+    throw std::invalid_argument(
+        "flow 'uniaxial-extension' needs domain 'unbounded': no periodic lattice stays reproducible "
+        "in a three-dimensional extension (Kraynik & Reinelt 1992)");
   require_greater("dt", dt, 0.0);
   require_greater("tol", tol, 0.0);
   // The pair cutoffs must fit every lattice of the run: L/2 in the Lees–Edwards cube, the
@@ -107,16 +119,22 @@ Scene Scene::with_explicit_repulsion() const {
 
 box::Domain Scene::make_domain() const {
   if (domain != DomainKind::Periodic) return box::Domain::unbounded();
-  // Planar extension in a periodic box: the Kraynik–Reinelt box at ε̇ = 1 (in still fluid
-  // the flow is off and the box is the plain cube).
-  if (flow == FlowKind::PlanarExtension && sheared()) return box::Domain::kraynik_reinelt(side(), 1.0);
+  // Planar extension and the mixed flows in a periodic box: the Kraynik–Reinelt box of the
+  // flow (in still fluid the flow is off and the box is the plain cube).
+  if ((flow == FlowKind::PlanarExtension || flow == FlowKind::Mixed) && sheared())
+    return box::Domain::kraynik_reinelt(side(), forcing().gradient);
   return box::Domain::lees_edwards(side(), sheared() ? 1.0 : 0.0);
 }
 
 forcing::Forcing Scene::forcing() const {
   forcing::Forcing f;
   const double rate = sheared() ? 1.0 : 0.0;
-  f.gradient = flow == FlowKind::Shear ? forcing::simple_shear(rate) : forcing::planar_extension(rate);
+  switch (flow) {
+    case FlowKind::Shear: f.gradient = forcing::simple_shear(rate); break;
+    case FlowKind::PlanarExtension: f.gradient = forcing::planar_extension(rate); break;
+    case FlowKind::Mixed: f.gradient = forcing::mixed_planar(rate, flow_parameter); break;
+    case FlowKind::UniaxialExtension: f.gradient = forcing::uniaxial_extension(rate); break;
+  }
   f.B1 = Sq > 0.0 ? B1() : 0.0;
   f.B2 = Sq > 0.0 ? B2() : 0.0;
   f.gravity_torque = gravity_torque();

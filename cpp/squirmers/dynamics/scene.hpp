@@ -30,8 +30,11 @@ constexpr double kBaselineRepulsion = 1e-2;
 enum class DomainKind { Periodic, Unbounded };
 // The background flow at unit rate (forcing.hpp): simple shear, γ̇ = 1 (the paper's), or
 // planar extension, E∞ = diag(1, −1, 0) (ε̇ = 1; a periodic box is then the Kraynik–Reinelt
-// box, box/kraynik_reinelt.hpp; docs/extension.md).
-enum class FlowKind { Shear, PlanarExtension };
+// box, box/kraynik_reinelt.hpp; docs/extension.md), the mixed planar flows u∞ = (y, χx, 0)
+// with χ = flow_parameter ∈ [−1, 1] \ {0} (the generalised Kraynik–Reinelt box), or uniaxial
+// extension u∞ = (x, −y/2, −z/2) (unbounded domain only: no periodic lattice stays
+// reproducible in it, Kraynik & Reinelt 1992).
+enum class FlowKind { Shear, PlanarExtension, Mixed, UniaxialExtension };
 enum class InitialKind { Random, Lattice, Explicit };
 enum class IntegratorKind { AB4, DoPri5, RosW };
 // F_sq (model.md §3): PairDB, the paper's model, the pairwise superposition of the squirmer
@@ -46,6 +49,7 @@ struct Scene {
   double c = 0.1;
   DomainKind domain = DomainKind::Periodic;
   FlowKind flow = FlowKind::Shear;
+  double flow_parameter = 0.5;  // χ of the mixed flow (flow = Mixed only)
   // Squirming: Sq = 2B1/(3aγ̇) ≥ 0, or +∞ for still fluid; β = B2/B1.
   double Sq = 1.0;
   double beta = 5.0;
@@ -126,7 +130,7 @@ struct Names<dynamics::DomainKind> {
 template <>
 struct Names<dynamics::FlowKind> {
   static constexpr const char* key = "flow";
-  static constexpr std::array<std::pair<dynamics::FlowKind, const char*>, 2> table{{{dynamics::FlowKind::Shear, "shear"}, {dynamics::FlowKind::PlanarExtension, "planar-extension"}}};
+  static constexpr std::array<std::pair<dynamics::FlowKind, const char*>, 4> table{{{dynamics::FlowKind::Shear, "shear"}, {dynamics::FlowKind::PlanarExtension, "planar-extension"}, {dynamics::FlowKind::Mixed, "mixed"}, {dynamics::FlowKind::UniaxialExtension, "uniaxial-extension"}}};
 };
 template <>
 struct Names<dynamics::InitialKind> {

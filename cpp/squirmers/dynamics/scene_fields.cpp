@@ -83,8 +83,13 @@ std::vector<SceneField> make_fields() {
   f.push_back(choice(&Scene::domain,
                      "periodic (Lees-Edwards cube of side L) or unbounded (the start fills a cube of side L)"));
   f.push_back(choice(&Scene::flow,
-                     "shear: u = (y, 0, 0), the paper's; planar-extension: u = (x, -y, 0), unbounded "
-                     "domain only (docs/extension.md); at unit rate when Sq is finite"));
+                     "shear: u = (y, 0, 0), the paper's; planar-extension: u = (x, -y, 0); mixed: "
+                     "u = (y, chi x, 0), chi = flow_parameter; uniaxial-extension: u = (x, -y/2, -z/2), "
+                     "unbounded domain only; at unit rate when Sq is finite (periodic: the "
+                     "Kraynik-Reinelt box; docs/extension.md)"));
+  f.push_back(number("flow_parameter", &Scene::flow_parameter,
+                     "chi of flow = mixed, in [-1, 1] without 0 (0 < chi: extension dominates, "
+                     "chi < 0: rotation; written only for the mixed flow)"));
   f.push_back(number("Sq", &Scene::Sq, "squirming parameter 2 B1 / (3 a rate), >= 0; inf: still fluid"));
   f.push_back(number("beta", &Scene::beta, "B2 / B1, finite (> 0 pullers, < 0 pushers)"));
   f.push_back(choice(&Scene::squirming,

@@ -84,10 +84,18 @@ Simulation::Simulation(Scene&& scene, std::unique_ptr<hydrodynamics::Model> mode
       c = {scene_.positions, scene_.orientations};
       break;
   }
-  // Kraynik–Reinelt: the cell at t = 0 is the cube turned about z (kraynik_reinelt.hpp), so
-  // the cube's draws, turned with it, are a start in that cell with the same gaps.
-  if (scene_.initial != InitialKind::Explicit && balance_.domain().wraps_positions())
-    c.x = c.x * balance_.domain().kraynik_reinelt_box().rotation();
+  // Kraynik–Reinelt: when the cell at t = 0 is the cube turned about z (planar extension;
+  // kraynik_reinelt.hpp), the cube's draws, turned with it, are a start in that cell with the
+  // same gaps; a sheared cell (mixed flows) takes its own random draws.
+  if (scene_.initial != InitialKind::Explicit && balance_.domain().wraps_positions()) {
+    const box::KraynikReinelt& kr = balance_.domain().kraynik_reinelt_box();
+    if (kr.start_is_rotation())
+      c.x = c.x * kr.start_map();
+    else if (scene_.initial == InitialKind::Random)
+      c = random_configuration_in(kr.lattice(0.0), n_, scene_.initial_min_gap, scene_.seed);
+    else
+      throw std::invalid_argument("initial = \"lattice\" needs a box whose start is a cube (not this mixed flow's); use random");
+  }
   set_state(c.x, c.e, 0.0);
   step_ = 0;
 }

@@ -19,6 +19,21 @@ core::Mat3 planar_extension(double strain_rate) {
   return g;
 }
 
+core::Mat3 mixed_planar(double shear_rate, double chi) {
+  core::Mat3 g = core::Mat3::Zero();
+  g(0, 1) = shear_rate;
+  g(1, 0) = chi * shear_rate;
+  return g;
+}
+
+core::Mat3 uniaxial_extension(double strain_rate) {
+  core::Mat3 g = core::Mat3::Zero();
+  g(0, 0) = strain_rate;
+  g(1, 1) = -0.5 * strain_rate;
+  g(2, 2) = -0.5 * strain_rate;
+  return g;
+}
+
 void Forcing::validate() const {
   if (!gradient.allFinite()) throw std::invalid_argument("the flow's velocity gradient must be finite");
   if (std::abs(gradient.trace()) > 1e-12 * gradient.norm())

@@ -11,9 +11,14 @@ namespace squirmers::forcing {
 
 // The velocity gradients of the linear background flows, Γ_ij = ∂u∞_i/∂x_j (u∞ = Γ·x, 1/time):
 // simple shear u∞ = (γ̇y, 0, 0) (paper 2.2–2.3), E∞ = (γ̇/2)(x̂ŷ + ŷx̂), Ω∞ = −(γ̇/2)ẑ;
-// planar extension u∞ = ε̇(x, −y, 0), E∞ = ε̇ diag(1, −1, 0), Ω∞ = 0 (docs/extension.md).
+// planar extension u∞ = ε̇(x, −y, 0), E∞ = ε̇ diag(1, −1, 0), Ω∞ = 0 (docs/extension.md);
+// the mixed planar flows u∞ = γ̇(y, χx, 0), χ ∈ [−1, 1] (χ = 0 simple shear, 1 planar
+// extension along the diagonal x = y at rate γ̇, −1 rigid rotation), E∞ = (1 + χ)(γ̇/2)(x̂ŷ +
+// ŷx̂), Ω∞ = −(1 − χ)(γ̇/2)ẑ; uniaxial extension u∞ = ε̇(x, −y/2, −z/2).
 core::Mat3 simple_shear(double shear_rate);
 core::Mat3 planar_extension(double strain_rate);
+core::Mat3 mixed_planar(double shear_rate, double chi);
+core::Mat3 uniaxial_extension(double strain_rate);
 
 struct Forcing {
   // The background flow's velocity gradient Γ (traceless); zero: still fluid.
