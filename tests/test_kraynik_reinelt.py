@@ -219,7 +219,7 @@ def _expm(g, t, terms=60):
 def test_mixed_flow_one_sphere_in_the_box_and_unbounded(chi):
     """The mixed flow u = (y, chi x, 0): an inert sphere has U* = 0, turns at
     Omega_inf = -(1 - chi)/2 z and carries the stresslet (20pi/3) E_inf (unbounded: exact to
-    rounding, 1e-12 of 20pi/3). In the generalised Kraynik-Reinelt box (side 12) it is carried
+    rounding, 1e-12 of 20pi/3), i.e. eta_E = 1 + 2.5c along the stretching axis. In the generalised Kraynik-Reinelt box (side 12) it is carried
     as x(t) = e^{Gamma t} x0 (series, 60 terms) and kept in the cell, an image of the exact
     position to AB4's error (dt = 1e-3 on rates <= 1 over t = 3 with |x| <= e^{0.71*3} 7, or
     over t = 6 of the closed orbit, |x| < 7, where chi < 0: 1e-8), and where chi > 0 it is
@@ -236,6 +236,9 @@ def test_mixed_flow_one_sphere_in_the_box_and_unbounded(chi):
     e_inf = 0.5 * (g + g.T)
     H = StressEvaluator(unb)(np.array([x0]), np.array([[0.0, 0.0, 1.0]])).mean()
     assert np.abs(H - 20 * math.pi / 3 * e_inf).max() < 1e-12 * 20 * math.pi / 3
+    # In the principal axes, per unit stretching rate (1 + chi)/2: Einstein's 1 + 2.5c.
+    assert abs(analysis.principal_rheology(H, g, 0.1).eta_E - 1.25) < 1e-12
+    assert np.allclose(unb.to_core().forcing_gradient, g)
     shear = 20 * math.pi / 3 * 0.5 * (np.array(_mixed(0.0)) + np.array(_mixed(0.0)).T)
     assert np.abs(H - shear).max() > 0.9 * 20 * math.pi / 3 * abs(chi) / 2
     tr = sim.advance(1.0)

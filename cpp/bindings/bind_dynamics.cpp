@@ -126,6 +126,9 @@ void bind_dynamics(py::module_& m) {
       .def("validate", &Scene::validate)
       .def_property_readonly("side", &Scene::side)
       .def("make_domain", &Scene::make_domain, "the scene's domain (box.Domain)")
+      .def_property_readonly(
+          "forcing_gradient", [](const Scene& s) { return s.forcing().gradient; },
+          "the background flow's velocity gradient (3, 3; zero in still fluid)")
       .def_property_readonly("B1", &Scene::B1)
       .def_property_readonly("B2", &Scene::B2)
       .def_property_readonly("gravity_torque", &Scene::gravity_torque)

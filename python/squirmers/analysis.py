@@ -6,7 +6,8 @@ H in mu a^3 gamma-dot per particle. Figures need matplotlib (``pip install squir
 
 - ``rheology(H, c)``: a ShearRheology, eta_xy, eta_yx (3.2, 4.4), phi1, phi2 (4.5), the
   symmetric and antisymmetric parts (H_xy +- H_yx)/2 and N1, N2;
-  ``extensional_rheology(H, c)``: an ExtensionalRheology (planar extension).
+  ``extensional_rheology(H, c)``: an ExtensionalRheology (planar extension);
+  ``principal_rheology(H, gradient, c)`` the same in the principal axes of any flow.
 - ``block_average(series)``: mean and standard error from block averages in time;
   ``seed_average(values)``: mean and standard error over independent runs.
 - ``summarize(record, t_from)``: time averages with errors of H, its three contributions,
@@ -96,6 +97,33 @@ def extensional_rheology(H, c: float) -> ExtensionalRheology:
         eta_2=1.0 + 3.0 * c / (8.0 * math.pi) * (H[..., 2, 2] - H[..., 1, 1]))
 
 
+def principal_axes(gradient) -> tuple[np.ndarray, float]:
+    """The principal axes of the strain rate E = (Gamma + Gamma^T)/2 of a traceless planar
+    or three-dimensional flow: rows (stretching, compressing, neutral) ordered by eigenvalue
+    (largest, smallest, middle), right-handed, and the stretching rate (the largest
+    eigenvalue). Planar extension diag(1, -1, 0): the identity and 1; the mixed flow
+    (y, chi x, 0): (x + y)/sqrt2, (x - y)/sqrt2 (up to sign), z and (1 + chi)/2."""
+    g = np.asarray(gradient, dtype=float)
+    e = 0.5 * (g + g.T)
+    w, v = np.linalg.eigh(e)
+    order = [2, 0, 1]
+    axes = v[:, order].T
+    if np.linalg.det(axes) < 0:
+        axes[2] = -axes[2]
+    return axes, float(w[2])
+
+
+def principal_rheology(H, gradient, c: float) -> ExtensionalRheology:
+    """ExtensionalRheology of H (..., 3, 3, in mu a^3 times the flow's rate unit) in the
+    principal axes of the flow's strain rate, per unit stretching rate: for the mixed flow
+    (y, chi x, 0) the extensional viscosity along its stretching axis, eta_E =
+    1 + (3c/16pi)(H'_11 - H'_22)/eps, eps = (1 + chi)/2 (1 + 2.5c for isolated spheres)."""
+    axes, rate = principal_axes(gradient)
+    H = np.asarray(H, dtype=float)
+    Hp = np.einsum("ai,...ij,bj->...ab", axes, H, axes) / rate
+    return extensional_rheology(Hp, c)
+
+
 def block_average(series, n_blocks: int = 8) -> tuple[np.ndarray, np.ndarray]:
     """Mean over axis 0 of an evenly sampled series and its standard error from
     ``n_blocks`` contiguous block means (std of block means / sqrt(n_blocks)); leftover
@@ -126,8 +154,9 @@ class Summary:
     components of STRESS_COMPONENTS (H_xy, H_yx, H_sym, H_anti, N1, N2 in mu a^3 gamma-dot);
     eta_xy, eta_yx, phi1, phi2 of the total; U, Omega: (x, y, z) Estimates of the particle
     averages of U*, Omega*; min_gap: the smallest surface gap of the record (no error);
-    eta_E, eta_2: the extensional viscosities of the total (``extensional_rheology``) when
-    the record's flow is planar extension, else None."""
+    eta_E, eta_2: the extensional viscosities of the total in the principal axes of the
+    flow's strain rate (``principal_rheology``) when the record's flow is planar
+    extension, mixed or uniaxial extension, else None."""
 
     H: dict[str, dict[str, Estimate]]
     eta_xy: Estimate
@@ -174,8 +203,9 @@ def summarize(record: RheologyRecord, t_from: float = 20.0, n_blocks: int = 8) -
     total = rheology(parts["total"], c)
     U, W = record.U[sel], record.W[sel]
     ext = None
-    if record.scene.flow == "planar-extension":
-        ext = extensional_rheology(parts["total"], c)
+    if record.scene.flow in ("planar-extension", "mixed", "uniaxial-extension"):
+        # In the principal axes of the flow's strain rate (planar extension: x, y, z as is).
+        ext = principal_rheology(parts["total"], record.scene.to_core().forcing_gradient, c)
     return Summary(H=H, eta_xy=estimate(total.eta_xy), eta_yx=estimate(total.eta_yx),
                    phi1=estimate(total.phi1), phi2=estimate(total.phi2),
                    U=tuple(estimate(U[:, i]) for i in range(3)),
@@ -420,7 +450,7 @@ def plot_stress_series(record: RheologyRecord, ax=None):
 __all__ = [
     "STRESS_COMPONENTS", "Estimate", "ExtensionalRheology", "ShearRheology", "Summary",
     "block_average", "extensional_rheology", "format_table", "gap_bins", "mean_orientation",
-    "minimum_image_shell_volume", "orientation_distribution", "pair_distribution",
+    "minimum_image_shell_volume", "principal_axes", "principal_rheology", "orientation_distribution", "pair_distribution",
     "pair_gaps", "plot_orientation_distribution", "plot_pair_distribution",
     "plot_stress_contributions", "plot_stress_series", "plot_viscosity",
     "record_pair_distribution", "rheology", "seed_average", "summarize",
