@@ -298,3 +298,27 @@ def test_flows_without_a_box_are_refused_and_keys_stay():
     mixed = scene_file.dumps(scene_file.loads("[scene]\nflow = \"mixed\"\nflow_parameter = 0.25\n"))
     assert "flow_parameter = 0.25" in mixed
     assert scene_file.loads(mixed).scene.flow_parameter == 0.25
+
+
+def test_matrix_free_equals_dense_in_the_deformed_box():
+    """The matrix-free Stokesian model (spectral Ewald on the lattice's own grid,
+    docs/matrix_free.md) in the Kraynik-Reinelt box at t = 0.5 (a strained, turned cell):
+    27 inert spheres at c = 0.1 after 500 dense steps; U* and Omega* of both solvers agree
+    within the bound of docs/matrix_free.md, 4e-8 = 2 kappa(M) 2 ewald_tol at ewald_tol 1e-9,
+    solver_tol 1e-11 (measured 6e-10, 1.5e-9). Control: the lubrication model (no far
+    field) differs by more than 1e-2."""
+    def scene(**kw):
+        return squirmers.Scene(n=27, c=0.1, flow="planar-extension", Sq=0.0, seed=3, r_lub=3.0,
+                               solver_tol=1e-11, ewald_tol=1e-9, dt=1e-3, **kw)
+
+    dense = Simulation(scene(solver="dense"))
+    dense.advance(0.5)
+    st = dense.state
+    U0, W0 = dense.velocities()
+    for kw, lo, hi in ((dict(solver="matrix-free"), 0.0, 4e-8),
+                       (dict(hydrodynamics="lubrication"), 1e-2, math.inf)):
+        other = Simulation(scene(**kw))
+        other.set_state(st.positions, st.orientations, st.t)
+        U1, W1 = other.velocities()
+        err = max(np.abs(U1 - U0).max() / np.abs(U0).max(), np.abs(W1 - W0).max() / np.abs(W0).max())
+        assert lo < err < hi, (kw, err)
