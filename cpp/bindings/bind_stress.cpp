@@ -70,18 +70,6 @@ void bind_stress(py::module_& m) {
            }),
            py::arg("scene"), py::arg("factorisation") = "auto", py::arg("pair_table") = nullptr)
       .def(
-          "evaluate",
-          [](StressEvaluator& ev, box::ConstRefX3 x, box::ConstRefX3 e, double delta) {
-            ParticleStress p;
-            {
-              py::gil_scoped_release release;
-              p = ev.evaluate(x, e, delta);
-            }
-            return to_dict(p);
-          },
-          py::arg("positions").noconvert(), py::arg("orientations").noconvert(),
-          py::arg("delta"))
-      .def(
           "evaluate_at",
           [](StressEvaluator& ev, box::ConstRefX3 x, box::ConstRefX3 e, double t) {
             ParticleStress p;

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <random>
 
+#include "lattice_support.hpp"
 #include "squirmers/box/neighbours.hpp"
 
 using squirmers::box::Domain;
@@ -128,17 +129,6 @@ Lattice skewed() {
   rows << 9.0, 0.0, 0.0, 3.7, 8.0, 0.0, -2.1, 4.4, 10.0;
   return Lattice::triclinic(rows);
 }
-// The nearest image of d over the lattice vectors with |n_k| ≤ 3 (brute force).
-Vec3 nearest_image(const Lattice& l, const Vec3& d) {
-  Vec3 best = d;
-  for (int a = -3; a <= 3; ++a)
-    for (int b = -3; b <= 3; ++b)
-      for (int c = -3; c <= 3; ++c) {
-        const Vec3 v = d - (a * l.rows().row(0) + b * l.rows().row(1) + c * l.rows().row(2)).transpose();
-        if (v.norm() < best.norm()) best = v;
-      }
-  return best;
-}
 }  // namespace
 
 TEST(Lattice, ReciprocalVolumeWidthsAndValidation) {
@@ -177,7 +167,7 @@ TEST(Lattice, MinimumImageIsTheNearestBelowMaxCutoffAndWrapIsAnImage) {
   int checked = 0, differ = 0;
   for (int p = 0; p + 1 < x.rows(); ++p) {
     const Vec3 d = (x.row(p + 1) - x.row(p)).transpose();
-    const Vec3 m = l.minimum_image(d), nearest = nearest_image(l, d);
+    const Vec3 m = l.minimum_image(d), nearest = squirmers::testing::nearest_image(l, d, 3, 3);
     // m is an image of d: d − m is a lattice vector (integer fractional coordinates).
     const Vec3 s = l.fractional(d - m);
     for (int k = 0; k < 3; ++k) EXPECT_NEAR(s[k], std::nearbyint(s[k]), 1e-12);

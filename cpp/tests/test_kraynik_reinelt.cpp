@@ -5,6 +5,7 @@
 #include <cmath>
 #include <random>
 
+#include "lattice_support.hpp"
 #include "squirmers/box/domain.hpp"
 #include "squirmers/box/kraynik_reinelt.hpp"
 #include "squirmers/forcing/forcing.hpp"
@@ -30,17 +31,6 @@ bool same_lattice(const Mat3& rows_a, const Mat3& rows_b, double tol) {
   const Mat3 n = rows_a * rows_b.inverse();
   return (n - n.array().round().matrix()).cwiseAbs().maxCoeff() < tol &&
          std::abs(std::abs(n.array().round().matrix().determinant()) - 1.0) < 1e-12;
-}
-// The nearest image of d over |n_k| ≤ 4 of the lattice's basis (brute force).
-Vec3 nearest_image(const Lattice& l, const Vec3& d) {
-  Vec3 best = d;
-  for (int a = -4; a <= 4; ++a)
-    for (int b = -4; b <= 4; ++b)
-      for (int c = -1; c <= 1; ++c) {
-        const Vec3 v = d - (a * l.rows().row(0) + b * l.rows().row(1) + c * l.rows().row(2)).transpose();
-        if (v.norm() < best.norm()) best = v;
-      }
-  return best;
 }
 }  // namespace
 
@@ -92,7 +82,7 @@ TEST(KraynikReinelt, EveryStrainGivesTheDeformedLatticeWithWideCells) {
     if (k % 10 == 0) {
       for (int q = 0; q < 20; ++q) {
         const Vec3 d(u(gen), u(gen), 0.4 * u(gen));
-        const Vec3 nearest = nearest_image(l, d);
+        const Vec3 nearest = squirmers::testing::nearest_image(l, d, 4, 1);
         if (nearest.norm() < l.max_cutoff()) {
           ++checked;
           EXPECT_LT((l.minimum_image(d) - nearest).norm(), 1e-12);
@@ -195,7 +185,7 @@ TEST(KraynikReinelt, MixedFlowsReturnAfterTheirPeriod) {
       EXPECT_NEAR(l.volume(), L * L * L, 1e-9);
       EXPECT_GE(l.max_cutoff(), kr.smallest_max_cutoff());
       const Vec3 d(u(gen), u(gen), 0.4 * u(gen));
-      const Vec3 nearest = nearest_image(l, d);
+      const Vec3 nearest = squirmers::testing::nearest_image(l, d, 4, 1);
       if (nearest.norm() < l.max_cutoff()) EXPECT_LT((l.minimum_image(d) - nearest).norm(), 1e-12);
     }
     EXPECT_EQ(kr.start_is_rotation(), chi == 1.0 || chi < 0.0) << chi;
