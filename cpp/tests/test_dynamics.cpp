@@ -73,14 +73,14 @@ TEST(Scene, ValidationNamesTheKey) {
             std::string::npos);
   EXPECT_NE(bad([](Scene& s) { s.initial = InitialKind::Lattice; s.n = 10; }).find("perfect cube"),
             std::string::npos);
-  EXPECT_NE(bad([](Scene& s) { s.cutoff = 8.0; }).find("cutoff must lie in (2, L/2"),
+  EXPECT_NE(bad([](Scene& s) { s.cutoff = 8.0; }).find("cutoff must lie in (2, "),
             std::string::npos);
   EXPECT_NE(bad([](Scene& s) { s.dt = 0.0; }).find("dt must be > 0"), std::string::npos);
   // Non-finite values: the message names the allowed range too.
   EXPECT_EQ(bad([](Scene& s) { s.c = NAN; }), "c must lie in [1e-12, 0.6], got nan");
   EXPECT_EQ(bad([](Scene& s) { s.dt = INFINITY; }), "dt must be finite and > 0, got inf");
   EXPECT_EQ(bad([](Scene& s) { s.Sq = 1.0; s.G_bh = NAN; }), "G_bh must be finite and >= 0, got nan");
-  EXPECT_EQ(bad([](Scene& s) { s.cutoff = NAN; }).rfind("cutoff must lie in (2, L/2 = ", 0), 0u);
+  EXPECT_EQ(bad([](Scene& s) { s.cutoff = NAN; }).rfind("cutoff must lie in (2, ", 0), 0u);
   EXPECT_EQ(bad([](Scene& s) { s.gravity.x() = NAN; }),
             "gravity must be a finite non-zero vector, got (nan, 0, -1)");
   EXPECT_EQ(bad([](Scene& s) { s.n = 0; }), "n must lie in [1, 10000000], got 0");

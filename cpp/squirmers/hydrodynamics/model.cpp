@@ -11,11 +11,18 @@
 
 namespace squirmers::hydrodynamics {
 
+namespace {
+// What bounds the pair cutoffs (box::Domain::max_cutoff).
+constexpr const char* kBoxBound =
+    " (the box's largest pair cutoff: L/2 in the Lees-Edwards cube, 0.47 L or less in the "
+    "Kraynik-Reinelt box)";
+}  // namespace
+
 void ModelSpec::validate(double max_cutoff) const {
   // max_cutoff NaN: L unknown here (make_model), so only cutoff > 2 is checked; a NaN cutoff fails.
   if (!(std::isinf(cutoff) && cutoff > 0) && !(cutoff > 2.0 && !(cutoff > max_cutoff)))
-    throw std::invalid_argument(core::concat("cutoff must lie in (2, L/2 = ", max_cutoff,
-                                             "] or be inf, got ", cutoff));
+    throw std::invalid_argument(core::concat("cutoff must lie in (2, ", max_cutoff,
+                                             "] or be inf, got ", cutoff, kBoxBound));
   core::require_in("solver_tol", solver_tol, 1e-16, 1e-2);
   core::require_greater("r_lub", r_lub, 2.0);
   core::require_in("ewald_tol", ewald_tol, 1e-11, 1e-2);
@@ -32,9 +39,9 @@ void ModelSpec::validate(double max_cutoff) const {
     throw std::invalid_argument(core::concat("cutoff applies to hydrodynamics 'pairwise' only (",
                                              core::name(kind), " uses r_lub); got cutoff = ", cutoff));
   if (r_lub > max_cutoff)
-    throw std::invalid_argument(core::concat("r_lub must lie in (2, L/2 = ", max_cutoff, "], got ", r_lub,
-                                             " (a small box: set r_lub <= L/2, or hydrodynamics = "
-                                             "'pairwise')"));
+    throw std::invalid_argument(core::concat("r_lub must lie in (2, ", max_cutoff, "], got ", r_lub,
+                                             kBoxBound, "; a small box: set r_lub within it, or "
+                                             "hydrodynamics = 'pairwise'"));
   if (kind == ModelKind::Stokesian && solver == SolverKind::MatrixFree && std::isinf(max_cutoff))
     throw std::invalid_argument("solver 'matrix-free' needs a periodic domain (the unbounded fluid: 'dense')");
   if (kind == ModelKind::Stokesian && solver != SolverKind::Auto && solver != SolverKind::Dense &&
