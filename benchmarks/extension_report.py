@@ -29,12 +29,23 @@ AXES = {(-1.0, 0.0, 0.0): "-x (stretching)", (0.0, -1.0, 0.0): "-y (compressing)
         (0.0, 0.0, -1.0): "-z (neutral)"}
 
 
-def scene_label(point: dict) -> str:
+def scene_value(result: dict, key: str, default: str = "") -> str:
+    """A key's value in a result's scene file text (as written)."""
+    for line in result["scene_file"].splitlines():
+        if line.startswith(f"{key} = "):
+            return line.split(" = ", 1)[1].strip().strip('"')
+    return default
+
+
+def scene_label(result: dict) -> str:
+    point = result["points"][0]
+    flow = scene_value(result, "flow", "planar-extension")
+    prefix = f"mixed chi = {float(scene_value(result, 'flow_parameter')):g}: " if flow == "mixed" else ""
     if point.get("Sq") == 0.0:
-        return f"inert spheres, c = {point.get('c', 0.1):g}"
+        return prefix + f"inert spheres, c = {point.get('c', 0.1):g}"
     if "G_bh" in point:
-        return f"G_bh = {point['G_bh']:g}, g along {AXES[tuple(point['gravity'])]}"
-    return f"beta = {point['beta']:+g}, no gravity torque"
+        return prefix + f"G_bh = {point['G_bh']:g}, g along {AXES[tuple(point['gravity'])]}"
+    return prefix + f"beta = {point['beta']:+g}, no gravity torque"
 
 
 def mean_square_component(edges, density) -> float:
@@ -57,14 +68,11 @@ def pooled(values, errors):
 def rows(results):
     scenes: dict[str, list[dict]] = {}
     for r in results:
-        scenes.setdefault(scene_label(r["points"][0]), []).append(r)
+        scenes.setdefault(scene_label(r), []).append(r)
     out = []
     for label, rs in scenes.items():
         s0 = rs[0]
-        sc = s0["scene_file"]
-        c = float(next(line.split("=")[1] for line in sc.splitlines() if line.startswith("c =")))
-        Sq = float(next(line.split("=")[1] for line in sc.splitlines() if line.startswith("Sq =")))
-        beta = float(next(line.split("=")[1] for line in sc.splitlines() if line.startswith("beta =")))
+        c, Sq, beta = (float(scene_value(s0, k)) for k in ("c", "Sq", "beta"))
         B2 = 1.5 * Sq * beta
         row = {"scene": label, "seeds": len(rs), "c": c, "B2": B2,
                "cpu_min": float(np.mean([r["cpu_seconds"] for r in rs])) / 60}
@@ -90,7 +98,8 @@ def rows(results):
         sq = B2 if Sq > 0 else 0.0
         row["dilute_measured"] = (dilute + 0.75 * c * sq * (ex2 - ey2),
                                   dilute + 1.5 * c * sq * (ez2 - ey2))
-        row["bg"] = 1 + 2.5 * c + 7.6 * c * c if Sq == 0 else None
+        mixed = scene_value(s0, "flow") == "mixed"
+        row["bg"] = 1 + 2.5 * c + 7.6 * c * c if Sq == 0 and not mixed else None
         out.append(row)
     return out
 
@@ -108,7 +117,9 @@ def write_table(rs, path: Path, results_dir: Path) -> str:
         f"results files in `{results_dir.relative_to(HERE)}` (scenes: examples/extension/*.toml; "
         "N = 64, c = 0.1 unless stated, Sq = 1, J_sh = 1e-2, Stokesian dynamics, t = 0–10 averaged over "
         "t = 4–10). Errors: the standard error over seeds (two seeds), or one seed's "
-        "block-average error. Viscosities over their Newtonian values: η_E/4μ and η_2/2μ.",
+        "block-average error. Viscosities over their Newtonian values: η_E/4μ and η_2/2μ, in "
+        "the principal axes of the strain rate per unit stretching rate (the mixed flow's "
+        "(x ± y)/√2 and (1 + χ)/2; its ⟨e_i²⟩ are still along x, y, z).",
         "",
         "| scene | seeds | η_E/4μ | dilute, aligned with −ĝ | dilute, measured ⟨e_x²⟩−⟨e_y²⟩ "
         "| η_2/2μ | dilute, aligned | polar order | ⟨e_x²⟩, ⟨e_y²⟩, ⟨e_z²⟩ | H_xx−H_yy shearing "
@@ -154,12 +165,12 @@ def draw(rs, results, outdir: Path) -> list[Path]:
     fig, axs = plt.subplots(1, 3, figsize=(12, 3.6), sharey=True)
     for r in results:
         point = r["points"][0]
-        if point.get("G_bh") != 10.0 and point.get("beta") != 5.0:
+        if (point.get("G_bh") != 10.0 and point.get("beta") != 5.0) or scene_value(r, "flow") == "mixed":
             continue
         for ax, name in zip(axs, "xyz"):
             e = np.asarray(r[f"ptheta_{name}_edges"])
             ax.plot(np.degrees(0.5 * (e[1:] + e[:-1])), r[f"ptheta_{name}"],
-                    label=scene_label(point) + f" (seed {r['scene_file'].split('seed = ')[1].split()[0]})")
+                    label=scene_label(r) + f" (seed {scene_value(r, 'seed')})")
     for ax, name in zip(axs, "xyz"):
         ax.set_xlabel(f"theta_{name} (deg) from +{name}")
         ax.set_yscale("log")
