@@ -143,6 +143,7 @@ def test_suspension_runs_through_remaps_and_resumes_bit_for_bit(tmp_path):
     import h5py
 
     with h5py.File(ref, "r") as f:
+        assert "flow_parameter" not in f["parameters/scene"].attrs  # the mixed flow's only
         x = f["particles/all/position/value"][()]
         edges = f["particles/all/box/edges/value"][()]
         t = f["particles/all/position/time"][()]

@@ -90,6 +90,8 @@ def _write_scene(group: h5py.Group, scene: Scene, text: str) -> None:
     """/parameters/scene: the engine's record of the scene, one attribute per field (the
     explicit start's arrays as datasets), and the scene file text."""
     for name, v in _core.dynamics.scene_record(scene.to_core()):
+        if name == "flow_parameter" and scene.flow != "mixed":
+            continue  # the mixed flow's chi only, as in scene files (run files of the other flows unchanged)
         kind = KINDS[name]
         if kind == "rows":
             group.create_dataset(name, data=np.asarray(v, dtype=np.float64))
