@@ -106,7 +106,7 @@ def rows(results):
 
 def fmt(est):
     m, e = est
-    return f"{m:.3f} ± {e:.3f}"
+    return f"{m:.3f} ± {e:.3f}" if e > 0 else f"{m:.3f}"
 
 
 def write_table(rs, path: Path, results_dir: Path) -> str:
