@@ -292,6 +292,9 @@ def test_flows_without_a_box_are_refused_and_keys_stay():
         squirmers.Scene(flow="uniaxial-extension").validate()
     with pytest.raises(ValueError, match="flow_parameter must lie in \\[-1, 1\\] without 0"):
         squirmers.Scene(flow="mixed", flow_parameter=0.0).validate()
+    with pytest.raises(ValueError, match="initial must be random or explicit for flow = mixed"):
+        Simulation(squirmers.Scene(n=8, c=0.05, flow="mixed", flow_parameter=0.5, r_lub=3.0,
+                                   initial="lattice"))
     with pytest.raises(ValueError, match="flow_parameter must lie in \\[-1, 1\\], got 1.5"):
         squirmers.Scene(flow="mixed", flow_parameter=1.5).validate()
     text = scene_file.dumps(scene_file.loads("[scene]\nflow = \"planar-extension\"\n"))

@@ -94,7 +94,9 @@ Simulation::Simulation(Scene&& scene, std::unique_ptr<hydrodynamics::Model> mode
     else if (scene_.initial == InitialKind::Random)
       c = random_configuration_in(kr.lattice(0.0), n_, scene_.initial_min_gap, scene_.seed);
     else
-      throw std::invalid_argument("initial = \"lattice\" needs a box whose start is a cube (not this mixed flow's); use random");
+      throw std::invalid_argument(core::concat(
+          "initial must be random or explicit for flow = mixed with flow_parameter in (0, 1) "
+          "(its box starts as a sheared cell, not a cube), got lattice"));
   }
   set_state(c.x, c.e, 0.0);
   step_ = 0;
