@@ -37,6 +37,18 @@ def scene_value(result: dict, key: str, default: str = "") -> str:
     return default
 
 
+def order_key(result: dict) -> tuple:
+    """Table order: planar extension before the mixed flow; inert spheres (by c), free
+    squirmers (by beta), then bottom-heavy ones by G_bh and gravity axis."""
+    point = result["points"][0]
+    mixed = scene_value(result, "flow") == "mixed"
+    if point.get("Sq") == 0.0:
+        return (mixed, 0, point.get("c", 0.1), 0)
+    if "G_bh" in point:
+        return (mixed, 2, point["G_bh"], list(AXES).index(tuple(point["gravity"])))
+    return (mixed, 1, -point["beta"], 0)
+
+
 def scene_label(result: dict) -> str:
     point = result["points"][0]
     flow = scene_value(result, "flow", "planar-extension")
@@ -70,7 +82,7 @@ def rows(results):
     for r in results:
         scenes.setdefault(scene_label(r), []).append(r)
     out = []
-    for label, rs in scenes.items():
+    for label, rs in sorted(scenes.items(), key=lambda kv: order_key(kv[1][0])):
         s0 = rs[0]
         c, Sq, beta = (float(scene_value(s0, k)) for k in ("c", "Sq", "beta"))
         B2 = 1.5 * Sq * beta
@@ -154,8 +166,12 @@ def draw(rs, results, outdir: Path) -> list[Path]:
                 label="suspension (this code)")
     ax.plot([r["dilute_aligned"][0] for r in rs], y, "k|", ms=14, label="dilute, aligned with -g")
     ax.plot([r["dilute_measured"][0] for r in rs], y, "rx", label="dilute, measured alignment")
+    bg = [(r["bg"], k) for k, r in enumerate(rs) if r["bg"]]
+    ax.plot([b for b, _ in bg], [k for _, k in bg], "gD", mfc="none",
+            label="Batchelor & Green 1 + 2.5c + 7.6c^2")
     ax.set_yticks(y, [r["scene"] for r in rs])
-    ax.set_xlabel("eta_E / 4 mu  (planar extension, c = 0.1)")
+    ax.invert_yaxis()
+    ax.set_xlabel("eta_E / 4 mu  (N = 64, c = 0.1 unless stated; the mixed flow in its principal axes)")
     ax.legend(fontsize=8)
     fig.tight_layout()
     p = outdir / "eta_E.png"
