@@ -23,7 +23,8 @@ Scene every_field_changed() {
   s.n = 2;
   s.c = 0.05;
   s.domain = dynamics::DomainKind::Unbounded;
-  s.flow = dynamics::FlowKind::PlanarExtension;
+  s.flow = dynamics::FlowKind::Mixed;
+  s.flow_parameter = -0.25;
   s.Sq = 2.0;
   s.beta = -1.5;
   s.squirming = dynamics::SquirmingKind::Solitary;
