@@ -22,26 +22,23 @@ from pathlib import Path
 
 import numpy as np
 
-from squirmers import analysis, campaign
+from squirmers import analysis, campaign, scene_file
 
 HERE = Path(__file__).resolve().parent.parent
 AXES = {(-1.0, 0.0, 0.0): "-x (stretching)", (0.0, -1.0, 0.0): "-y (compressing)",
         (0.0, 0.0, -1.0): "-z (neutral)"}
 
 
-def scene_value(result: dict, key: str, default: str = "") -> str:
-    """A key's value in a result's scene file text (as written)."""
-    for line in result["scene_file"].splitlines():
-        if line.startswith(f"{key} = "):
-            return line.split(" = ", 1)[1].strip().strip('"')
-    return default
+def scene_of(result: dict):
+    """A result's scene (squirmers.Scene), read from its scene file text."""
+    return scene_file.loads(result["scene_file"]).scene
 
 
 def order_key(result: dict) -> tuple:
     """Table order: planar extension before the mixed flow; inert spheres (by c), free
     squirmers (by beta), then bottom-heavy ones by G_bh and gravity axis."""
     point = result["points"][0]
-    mixed = scene_value(result, "flow") == "mixed"
+    mixed = scene_of(result).flow == "mixed"
     if point.get("Sq") == 0.0:
         return (mixed, 0, point.get("c", 0.1), 0)
     if "G_bh" in point:
@@ -51,8 +48,8 @@ def order_key(result: dict) -> tuple:
 
 def scene_label(result: dict) -> str:
     point = result["points"][0]
-    flow = scene_value(result, "flow", "planar-extension")
-    prefix = f"mixed chi = {float(scene_value(result, 'flow_parameter')):g}: " if flow == "mixed" else ""
+    sc = scene_of(result)
+    prefix = f"mixed chi = {sc.flow_parameter:g}: " if sc.flow == "mixed" else ""
     if point.get("Sq") == 0.0:
         return prefix + f"inert spheres, c = {point.get('c', 0.1):g}"
     if "G_bh" in point:
@@ -88,7 +85,8 @@ def rows(results):
     out = []
     for label, rs in sorted(scenes.items(), key=lambda kv: order_key(kv[1][0])):
         s0 = rs[0]
-        c, Sq, beta = (float(scene_value(s0, k)) for k in ("c", "Sq", "beta"))
+        sc = scene_of(s0)
+        c, Sq, beta = sc.c, sc.Sq, sc.beta
         B2 = 1.5 * Sq * beta
         row = {"scene": label, "seeds": len(rs), "c": c, "B2": B2,
                "cpu_min": float(np.mean([r["cpu_seconds"] for r in rs])) / 60}
@@ -114,7 +112,7 @@ def rows(results):
         sq = B2 if Sq > 0 else 0.0
         row["dilute_measured"] = (dilute + 0.75 * c * sq * (ex2 - ey2),
                                   dilute + 1.5 * c * sq * (ez2 - ey2))
-        mixed = scene_value(s0, "flow") == "mixed"
+        mixed = sc.flow == "mixed"
         row["bg"] = 1 + 2.5 * c + 7.6 * c * c if Sq == 0 and not mixed else None
         out.append(row)
     return out
@@ -185,12 +183,12 @@ def draw(rs, results, outdir: Path) -> list[Path]:
     fig, axs = plt.subplots(1, 3, figsize=(12, 3.6), sharey=True)
     for r in results:
         point = r["points"][0]
-        if (point.get("G_bh") != 10.0 and point.get("beta") != 5.0) or scene_value(r, "flow") == "mixed":
+        if (point.get("G_bh") != 10.0 and point.get("beta") != 5.0) or scene_of(r).flow == "mixed":
             continue
         for ax, name in zip(axs, "xyz"):
             e = np.asarray(r[f"ptheta_{name}_edges"])
             ax.plot(np.degrees(0.5 * (e[1:] + e[:-1])), r[f"ptheta_{name}"],
-                    label=scene_label(r) + f" (seed {scene_value(r, 'seed')})")
+                    label=scene_label(r) + f" (seed {scene_of(r).seed})")
     for ax, name in zip(axs, "xyz"):
         ax.set_xlabel(f"theta_{name} (deg) from +{name}")
         ax.set_yscale("log")

@@ -34,9 +34,6 @@ class KraynikReinelt {
   // naming what is wrong otherwise.
   KraynikReinelt(double side, const core::Mat3& gradient);
 
-  double side() const { return side_; }
-  const core::Mat3& gradient() const { return gradient_; }
-  bool hyperbolic() const { return hyperbolic_; }
   // T: the strain period ln λ / s (hyperbolic) or the rotation period 2π/ω (elliptic).
   double period() const { return period_; }
   // The rows a_i(0) of the box at t = 0.

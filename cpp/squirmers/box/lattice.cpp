@@ -85,18 +85,17 @@ Vec3 Lattice::widths() const {
 
 Lattice Lattice::reduced() const {
   if (!periodic_) return *this;
-  // Integer combinations of the rows, chosen on T (T and rows = T Q combine alike).
+  // Integer combinations of the rows, chosen on T (T and rows = T Q combine alike; for
+  // lower-triangular rows T is the rows, and this is the same arithmetic on both).
   core::Mat3 t = tri_, r = rows_;
-  const double m32 = std::nearbyint(t(2, 1) / t(1, 1));
-  t.row(2) -= m32 * t.row(1);
-  r.row(2) -= m32 * r.row(1);
-  const double m31 = std::nearbyint(t(2, 0) / t(0, 0));
-  t.row(2) -= m31 * t.row(0);
-  r.row(2) -= m31 * r.row(0);
-  const double m21 = std::nearbyint(t(1, 0) / t(0, 0));
-  t.row(1) -= m21 * t.row(0);
-  r.row(1) -= m21 * r.row(0);
-  return Lattice(true, aligned_ ? t : r);
+  auto subtract = [&](int i, int j, double m) {
+    t.row(i) -= m * t.row(j);
+    r.row(i) -= m * r.row(j);
+  };
+  subtract(2, 1, std::nearbyint(t(2, 1) / t(1, 1)));
+  subtract(2, 0, std::nearbyint(t(2, 0) / t(0, 0)));
+  subtract(1, 0, std::nearbyint(t(1, 0) / t(0, 0)));
+  return Lattice(true, r);
 }
 
 Vec3 Lattice::wrap_triangular(const Vec3& x) const {

@@ -14,6 +14,16 @@ namespace squirmers::dynamics {
 
 using core::Vec3;
 
+namespace {
+// The error of a random start that cannot place sphere p of n in max_tries trials.
+std::invalid_argument too_dense(int n, double volume, double min_gap, int p, long max_tries) {
+  return std::invalid_argument(core::concat(
+      "c = ", n * 4.0 * M_PI / 3.0 / volume, " with initial_min_gap = ", min_gap,
+      " is too dense for random placement: sphere ", p, " of ", n, " not placed in ", max_tries,
+      " tries"));
+}
+}  // namespace
+
 Configuration random_configuration(int n, double side, bool periodic, double min_gap,
                                    std::uint64_t seed, double offset) {
   core::require_finite("offset", offset);
@@ -39,11 +49,7 @@ Configuration random_configuration(int n, double side, bool periodic, double min
   for (int p = 0; p < n; ++p) {
     long tries = 0;
     for (;; ++tries) {
-      if (tries >= max_tries)
-        throw std::invalid_argument(core::concat(
-            "c = ", n * 4.0 * M_PI / 3.0 / (side * side * side),
-            " with initial_min_gap = ", min_gap, " is too dense for random placement: sphere ",
-            p, " of ", n, " not placed in ", max_tries, " tries"));
+      if (tries >= max_tries) throw too_dense(n, side * side * side, min_gap, p, max_tries);
       const Vec3 trial(rng.uniform(0, side), rng.uniform(0, side), rng.uniform(0, side));
       const int cx = cell_of(trial.x()), cy = cell_of(trial.y()), cz = cell_of(trial.z());
       const int cx_above = cell_of(wrap(trial.x() - shift)), cx_below = cell_of(wrap(trial.x() + shift));
@@ -97,11 +103,7 @@ Configuration random_configuration_in(const box::Lattice& lattice, int n, double
   const long max_tries = 1'000'000;
   for (int p = 0; p < n; ++p) {
     for (long tries = 0;; ++tries) {
-      if (tries >= max_tries)
-        throw std::invalid_argument(core::concat(
-            "c = ", n * 4.0 * M_PI / 3.0 / lattice.volume(), " with initial_min_gap = ", min_gap,
-            " is too dense for random placement: sphere ", p, " of ", n, " not placed in ",
-            max_tries, " tries"));
+      if (tries >= max_tries) throw too_dense(n, lattice.volume(), min_gap, p, max_tries);
       const Vec3 s(rng.uniform(0, 1), rng.uniform(0, 1), rng.uniform(0, 1));
       const Vec3 trial = lattice.rows().transpose() * s;
       bool ok = true;
